@@ -1,0 +1,10 @@
+add_executable(periporo
+  periporo/main.cpp
+  periporo/run_command.cpp
+  periporo/list_command.cpp
+  periporo/progress_line.cpp
+)
+target_include_directories(periporo PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(periporo PRIVATE periporo_core periporo_modules)
+add_dependencies(periporo periporo_elastic)
+periporo_target_options(periporo)

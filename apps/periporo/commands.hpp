@@ -1,0 +1,23 @@
+// The subcommands of the periporo program. Each returns the process exit code:
+// 0 success, 1 failed run, 2 bad input.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace periporo::app {
+
+struct RunOptions {
+  std::string scene;
+  std::string output_directory;  // empty: ./<scene stem>_results
+  int threads = 0;               // 0: all cores
+  std::vector<std::string> overrides;
+  bool quiet = false;
+  bool overwrite = false;
+};
+
+int run_command(const RunOptions& options);
+int check_command(const RunOptions& options);
+int list_command(bool markdown);
+
+}  // namespace periporo::app

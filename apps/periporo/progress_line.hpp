@@ -1,0 +1,23 @@
+// A progress line on a terminal: step, simulated time, steps per second and ETA,
+// redrawn at most a few times a second. Silent when disabled.
+#pragma once
+
+#include <chrono>
+
+#include "periporo/simulation/simulation.hpp"
+
+namespace periporo::app {
+
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool enabled);
+  void update(const Progress& p);
+  void finish();  // ends the line (if anything was drawn)
+
+ private:
+  bool enabled_;
+  bool drawn_ = false;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
+}  // namespace periporo::app

@@ -1,0 +1,147 @@
+// `periporo run` and `periporo check`.
+#include <tbb/global_control.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "apps/periporo/commands.hpp"
+#include "apps/periporo/progress_line.hpp"
+#include "periporo/base/registry.hpp"
+#include "periporo/base/version.hpp"
+#include "periporo/plugin/plugin_loader.hpp"
+#include "periporo/scene/scene_builder.hpp"
+
+namespace periporo::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+int input_error(const std::string& message) {
+  std::cerr << "periporo: error: " << message << "\n";
+  return 2;
+}
+
+Scene build(const RunOptions& options, Registry& registry, PluginLoader& plugins) {
+  SceneOptions scene_options;
+  scene_options.overrides = options.overrides;
+  return build_scene_from_file(options.scene, registry, plugins, scene_options);
+}
+
+std::string describe(const Scene& scene) {
+  const Model& m = scene.simulation->model;
+  const Simulation& s = *scene.simulation;
+  std::string text;
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "scene      %s%s%s\npoints     %zu (%dD), bonds %zu (%.1f per point)\n"
+                "spacing    %g m, horizon %g m\ntime step  %g s [%s], %ld steps to %g s\n",
+                scene.source.c_str(), scene.title.empty() ? "" : ": ", scene.title.c_str(),
+                m.point_count(), m.dimension, m.bonds.bond_count(),
+                m.point_count() ? double(m.bonds.bond_count()) / double(m.point_count()) : 0.0,
+                m.spacing, m.horizon, s.time_step, s.time_step_origin.c_str(), s.total_steps(),
+                s.end_time);
+  text += line;
+  return text;
+}
+
+// Refuses to mix a new run into an earlier run's folder unless asked to clear it.
+bool prepare_output_directory(const fs::path& dir, bool overwrite, std::string& problem) {
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) {
+      problem = "output path " + dir.string() + " exists and is not a folder";
+      return false;
+    }
+    if (!fs::is_empty(dir, ec)) {
+      if (!overwrite) {
+        problem = "output folder " + dir.string() +
+                  " already holds files (of an earlier run?); choose another with -o, or pass "
+                  "--overwrite to delete its contents first";
+        return false;
+      }
+      for (const auto& entry : fs::directory_iterator(dir)) fs::remove_all(entry.path());
+    }
+  }
+  fs::create_directories(dir, ec);
+  if (ec) {
+    problem = "cannot create output folder " + dir.string() + ": " + ec.message();
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int check_command(const RunOptions& options) {
+  try {
+    Registry registry = Registry::with_builtins();
+    PluginLoader plugins;
+    const Scene scene = build(options, registry, plugins);
+    std::cout << describe(scene) << "ok: the scene is valid\n";
+    return 0;
+  } catch (const InputError& e) {
+    return input_error(e.what());
+  }
+}
+
+int run_command(const RunOptions& options) {
+  Registry registry = Registry::with_builtins();
+  PluginLoader plugins;
+  Scene scene;
+  try {
+    scene = build(options, registry, plugins);
+  } catch (const InputError& e) {
+    return input_error(e.what());
+  }
+  const fs::path dir = options.output_directory.empty()
+                           ? fs::path(fs::path(options.scene).stem().string() + "_results")
+                           : fs::path(options.output_directory);
+  std::string problem;
+  if (!prepare_output_directory(dir, options.overwrite, problem)) return input_error(problem);
+
+  std::unique_ptr<tbb::global_control> threads;
+  if (options.threads > 0)
+    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                    static_cast<std::size_t>(options.threads));
+  const int used_threads = static_cast<int>(
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+  const std::string summary = describe(scene);
+  {
+    std::ofstream(dir / "scene.xml") << scene.text;
+    std::ofstream info(dir / "run_info.txt");
+    info << "periporo " << version() << "\n" << summary << "threads    " << used_threads << "\n";
+  }
+  if (!options.quiet) std::cout << summary << "threads    " << used_threads << "\noutput     " << dir.string() << "\n";
+
+  Simulation& sim = *scene.simulation;
+  ProgressLine progress(!options.quiet && isatty(STDERR_FILENO));
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    sim.run(dir, [&](const Progress& p) { progress.update(p); });
+  } catch (const RunError& e) {
+    progress.finish();
+    std::cerr << "periporo: run failed: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    progress.finish();
+    std::cerr << "periporo: run failed: " << e.what() << "\n";
+    return 1;
+  }
+  progress.finish();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double bond_steps = double(sim.model.bonds.bond_count()) * double(std::max(1L, sim.total_steps()));
+  char line[256];
+  std::snprintf(line, sizeof line, "done       %ld steps in %.3f s (%.1f ns per bond per step)\n",
+                sim.total_steps(), seconds, 1e9 * seconds / bond_steps);
+  if (!options.quiet) std::cout << line;
+  std::ofstream(dir / "run_info.txt", std::ios::app) << line;
+  return 0;
+}
+
+}  // namespace periporo::app

@@ -1,0 +1,35 @@
+configure_file(periporo/base/version.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/version.cpp" @ONLY)
+
+add_library(periporo_core SHARED
+  periporo/base/error.cpp
+  periporo/base/parameters.cpp
+  periporo/base/registry.cpp
+  periporo/base/schedule.cpp
+  periporo/base/time_function.cpp
+  "${CMAKE_CURRENT_BINARY_DIR}/version.cpp"
+  periporo/constitutive/elastic_moduli.cpp
+  periporo/geometry/shape.cpp
+  periporo/geometry/lattice.cpp
+  periporo/discretization/bond_families.cpp
+  periporo/mechanics/shape_tensor.cpp
+  periporo/mechanics/deformation_gradient.cpp
+  periporo/mechanics/force_state.cpp
+  periporo/mechanics/stable_time_step.cpp
+  periporo/simulation/model.cpp
+  periporo/simulation/setup_context.cpp
+  periporo/simulation/simulation.cpp
+  periporo/scene/xml_document.cpp
+  periporo/scene/scene_schema.cpp
+  periporo/scene/scene_builder.cpp
+  periporo/plugin/plugin_loader.cpp
+)
+add_library(periporo::core ALIAS periporo_core)
+set_target_properties(periporo_core PROPERTIES OUTPUT_NAME periporo EXPORT_NAME core)
+target_include_directories(periporo_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(periporo_core PUBLIC Eigen3::Eigen TBB::tbb PRIVATE pugixml::pugixml ${CMAKE_DL_LIBS})
+target_compile_definitions(periporo_core PRIVATE
+  PERIPORO_BUILD_PLUGIN_DIR="${PERIPORO_BUILD_PLUGIN_DIR}"
+  PERIPORO_INSTALL_PLUGIN_DIR="${PERIPORO_PLUGIN_INSTALL_DIR}")
+periporo_target_options(periporo_core)

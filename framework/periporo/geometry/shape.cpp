@@ -1,0 +1,118 @@
+#include "periporo/geometry/shape.hpp"
+
+namespace periporo {
+
+void Bounds::include(const Bounds& other) {
+  lower = lower.cwiseMin(other.lower);
+  upper = upper.cwiseMax(other.upper);
+}
+
+namespace {
+
+class Box final : public Shape {
+ public:
+  Box(const Vec3& lower, const Vec3& upper) : lower_(lower), upper_(upper) {}
+  bool contains(const Vec3& p) const override {
+    return (p.array() >= lower_.array()).all() && (p.array() <= upper_.array()).all();
+  }
+  Bounds bounds() const override { return {lower_, upper_}; }
+
+ private:
+  Vec3 lower_, upper_;
+};
+
+class Polygon final : public Shape {
+ public:
+  explicit Polygon(std::vector<Eigen::Vector2d> vertices) : v_(std::move(vertices)) {}
+  // Even-odd crossing rule.
+  bool contains(const Vec3& p) const override {
+    bool inside = false;
+    const std::size_t n = v_.size();
+    for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+      const auto& a = v_[i];
+      const auto& b = v_[j];
+      if ((a.y() > p.y()) != (b.y() > p.y())) {
+        const double x_cross = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+        if (p.x() < x_cross) inside = !inside;
+      }
+    }
+    return inside;
+  }
+  Bounds bounds() const override {
+    Bounds b;
+    for (const auto& v : v_) {
+      const Vec3 p(v.x(), v.y(), 0.0);
+      b.include({p, p});
+    }
+    return b;
+  }
+
+ private:
+  std::vector<Eigen::Vector2d> v_;
+};
+
+class Ball final : public Shape {
+ public:
+  Ball(const Vec3& centre, double radius) : c_(centre), r_(radius) {}
+  bool contains(const Vec3& p) const override { return (p - c_).squaredNorm() <= r_ * r_; }
+  Bounds bounds() const override {
+    return {c_ - Vec3::Constant(r_), c_ + Vec3::Constant(r_)};
+  }
+
+ private:
+  Vec3 c_;
+  double r_;
+};
+
+class Union final : public Shape {
+ public:
+  explicit Union(std::vector<ShapePtr> parts) : parts_(std::move(parts)) {}
+  bool contains(const Vec3& p) const override {
+    for (const auto& s : parts_)
+      if (s->contains(p)) return true;
+    return false;
+  }
+  Bounds bounds() const override {
+    Bounds b;
+    for (const auto& s : parts_) b.include(s->bounds());
+    return b;
+  }
+
+ private:
+  std::vector<ShapePtr> parts_;
+};
+
+class Difference final : public Shape {
+ public:
+  Difference(ShapePtr base, std::vector<ShapePtr> removed)
+      : base_(std::move(base)), removed_(std::move(removed)) {}
+  bool contains(const Vec3& p) const override {
+    if (!base_->contains(p)) return false;
+    for (const auto& s : removed_)
+      if (s->contains(p)) return false;
+    return true;
+  }
+  Bounds bounds() const override { return base_->bounds(); }
+
+ private:
+  ShapePtr base_;
+  std::vector<ShapePtr> removed_;
+};
+
+}  // namespace
+
+ShapePtr make_box(const Vec3& lower, const Vec3& upper) {
+  return std::make_unique<Box>(lower, upper);
+}
+ShapePtr make_polygon(std::vector<Eigen::Vector2d> vertices) {
+  return std::make_unique<Polygon>(std::move(vertices));
+}
+ShapePtr make_ball(const Vec3& centre, double radius) {
+  return std::make_unique<Ball>(centre, radius);
+}
+ShapePtr make_union(std::vector<ShapePtr> parts) { return std::make_unique<Union>(std::move(parts)); }
+ShapePtr make_difference(ShapePtr base, std::vector<ShapePtr> removed) {
+  return std::make_unique<Difference>(std::move(base), std::move(removed));
+}
+
+}  // namespace periporo

@@ -1,0 +1,39 @@
+// Solid geometry for building lattices and selecting regions: boxes, polygons,
+// circles (spheres in 3D), and their unions and differences.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "periporo/base/types.hpp"
+
+namespace periporo {
+
+// Axis-aligned bounds in up to 3 dimensions (unused components are zero).
+struct Bounds {
+  Vec3 lower = Vec3::Constant(1e300);
+  Vec3 upper = Vec3::Constant(-1e300);
+  void include(const Bounds& other);
+  bool empty() const { return lower.x() > upper.x(); }
+};
+
+class Shape {
+ public:
+  virtual ~Shape() = default;
+  // p has `dimension` meaningful components (the rest zero).
+  virtual bool contains(const Vec3& p) const = 0;
+  virtual Bounds bounds() const = 0;
+};
+
+using ShapePtr = std::unique_ptr<Shape>;
+
+ShapePtr make_box(const Vec3& lower, const Vec3& upper);
+// Closed polygon in the x-y plane (2D only); vertices in order, either orientation.
+ShapePtr make_polygon(std::vector<Eigen::Vector2d> vertices);
+// Disk (2D) or ball (3D).
+ShapePtr make_ball(const Vec3& centre, double radius);
+ShapePtr make_union(std::vector<ShapePtr> parts);
+// The first shape minus all the others.
+ShapePtr make_difference(ShapePtr base, std::vector<ShapePtr> removed);
+
+}  // namespace periporo

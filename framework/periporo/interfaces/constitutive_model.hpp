@@ -1,0 +1,67 @@
+// Constitutive model: maps the deformation gradient history of a batch of points to the
+// first Piola stress. Called once per batch (a contiguous chunk of one material's
+// points), so the virtual call is paid per chunk, not per point.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "periporo/base/types.hpp"
+
+namespace periporo {
+
+struct ElasticModuli {
+  double bulk = 0;   // K, Pa
+  double shear = 0;  // G (mu), Pa
+  double p_wave() const { return bulk + 4.0 * shear / 3.0; }
+};
+
+// A named per-point state variable inside a material's state block.
+struct StateVariable {
+  std::string name;
+  int components = 1;
+  std::string doc;
+};
+
+// One batch of points of one material. Global arrays are indexed by point index;
+// the state block is material-local: the k-th point of the batch owns
+// state[k * state_stride .. (k+1) * state_stride).
+struct StressUpdate {
+  const Index* points = nullptr;  // global indices of the batch
+  Size count = 0;
+  const Mat3* F_old = nullptr;  // deformation gradient at the start of the step
+  const Mat3* F_new = nullptr;  // at the end of the step (plane strain: F33 = 1)
+  Mat3* P = nullptr;            // first Piola-Kirchhoff stress, written
+  double* state = nullptr;
+  Size state_stride = 0;
+  double dt = 0;
+};
+
+class ConstitutiveModel {
+ public:
+  virtual ~ConstitutiveModel() = default;
+
+  // Small-strain moduli: used for the stable time step and the stabilisation modulus.
+  virtual ElasticModuli elastic_moduli() const = 0;
+
+  // State variables per point (their total components = state size). Default: none.
+  virtual std::vector<StateVariable> state_layout() const { return {}; }
+  virtual void initialize_state(double* /*state*/, Size /*count*/) const {}
+
+  // Computes P for every point of the batch and advances the state.
+  virtual void update_stress(const StressUpdate& batch) const = 0;
+
+  // Stored (elastic) energy per unit reference volume at F_new and the current state,
+  // one value per point of the batch. Returns false if the model cannot say.
+  virtual bool stored_energy(const StressUpdate& /*batch*/, double* /*energy*/) const {
+    return false;
+  }
+
+  Size state_size() const {
+    Size n = 0;
+    for (const auto& v : state_layout()) n += static_cast<Size>(v.components);
+    return n;
+  }
+};
+
+}  // namespace periporo

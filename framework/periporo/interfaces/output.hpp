@@ -1,0 +1,25 @@
+// Outputs write results (VTK series, CSV histories, ...). The core decides *when*
+// (the schedule attributes common to every output); an output decides *what* and *how*.
+#pragma once
+
+#include <filesystem>
+
+namespace periporo {
+
+class Model;
+class SetupContext;
+
+class Output {
+ public:
+  virtual ~Output() = default;
+  // Resolves regions and checks requested fields (before anything is written).
+  virtual void bind(const SetupContext& /*context*/) {}
+  // Whether this output needs the energy ledger (kinetic, strain, external work).
+  virtual bool needs_energy() const { return false; }
+  // Creates its files inside the run's output folder.
+  virtual void open(const std::filesystem::path& directory) = 0;
+  virtual void write(const Model& model) = 0;
+  virtual void close() {}
+};
+
+}  // namespace periporo

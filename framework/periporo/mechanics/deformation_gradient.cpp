@@ -1,0 +1,92 @@
+#include "periporo/mechanics/deformation_gradient.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <sstream>
+
+#include "periporo/base/error.hpp"
+#include "periporo/base/parallel.hpp"
+#include "periporo/simulation/model.hpp"
+
+namespace periporo {
+
+namespace {
+
+// sum_j w_ij (field_j - field_i) (x) xi_ij for the family of i.
+template <int D>
+Mat<D> bond_moment(const Model& m, const double* field, Size i) {
+  const auto& bonds = m.bonds;
+  const double* X = m.reference_position.data();
+  const Vec<D> Xi = vec_at<D>(X, i);
+  const Vec<D> fi = vec_at<D>(field, i);
+  Mat<D> sum = Mat<D>::Zero();
+  for (Size b = bonds.offset[i]; b < bonds.offset[i + 1]; ++b) {
+    const Index j = bonds.neighbor[b];
+    const Vec<D> xi = vec_at<D>(X, j) - Xi;
+    const Vec<D> Y = vec_at<D>(field, j) - fi;
+    sum.noalias() += (bonds.weight[b] * Y) * xi.transpose();
+  }
+  return sum;
+}
+
+template <int D>
+Mat3 embed(const Mat<D>& A, double out_of_plane) {
+  Mat3 F = Mat3::Zero();
+  F.template topLeftCorner<D, D>() = A;
+  if constexpr (D == 2) F(2, 2) = out_of_plane;
+  return F;
+}
+
+void record_first(std::atomic<Size>& first, Size i) {
+  Size seen = first.load();
+  while (i < seen && !first.compare_exchange_weak(seen, i)) {
+  }
+}
+
+template <int D>
+void compute(Model& m) {
+  const Size n = m.point_count();
+  std::atomic<Size> first_bad{n};
+  parallel_for_chunks(n, [&](Size begin, Size end) {
+    for (Size i = begin; i < end; ++i) {
+      const Mat<D> F = bond_moment<D>(m, m.position.data(), i) *
+                       mat_at<D>(m.shape_tensor_inverse.data(), i);
+      const double J = F.determinant();
+      if (!(J > 0.0) || !std::isfinite(J)) record_first(first_bad, i);
+      m.deformation_gradient[i] = embed<D>(F, 1.0);
+    }
+  });
+  if (first_bad.load() < n) {
+    const Size i = first_bad.load();
+    std::ostringstream msg;
+    msg << "step " << m.step << ", t = " << m.time << " s: point " << i << " at reference (";
+    for (int d = 0; d < D; ++d) msg << (d ? ", " : "") << m.reference_position[D * i + d];
+    msg << ") has J = det F = " << m.deformation_gradient[i].determinant()
+        << " (must be positive and finite): the body inverted or the run went unstable";
+    throw RunError(msg.str());
+  }
+}
+
+template <int D>
+std::vector<Mat3> rate(const Model& m) {
+  std::vector<Mat3> Fdot(m.point_count());
+  parallel_for_chunks(m.point_count(), [&](Size begin, Size end) {
+    for (Size i = begin; i < end; ++i)
+      Fdot[i] = embed<D>(Mat<D>(bond_moment<D>(m, m.velocity.data(), i) *
+                                mat_at<D>(m.shape_tensor_inverse.data(), i)),
+                         0.0);
+  });
+  return Fdot;
+}
+
+}  // namespace
+
+void compute_deformation_gradient(Model& model) {
+  model.dimension == 2 ? compute<2>(model) : compute<3>(model);
+}
+
+std::vector<Mat3> compute_deformation_gradient_rate(const Model& model) {
+  return model.dimension == 2 ? rate<2>(model) : rate<3>(model);
+}
+
+}  // namespace periporo

@@ -1,0 +1,15 @@
+// Shape tensor K_i = sum_j w_ij xi_ij (x) xi_ij (numerics.md 1.3) and its inverse.
+#pragma once
+
+#include <vector>
+
+namespace periporo {
+
+class Model;
+
+// Fills model.shape_tensor_inverse. Returns the weighted volumes m_i = tr K_i.
+// A point whose shape tensor is singular (too few or collinear bonds) is an input error
+// naming the point.
+std::vector<double> compute_shape_tensors(Model& model);
+
+}  // namespace periporo

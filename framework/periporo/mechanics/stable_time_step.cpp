@@ -1,0 +1,36 @@
+#include "periporo/mechanics/stable_time_step.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "periporo/simulation/model.hpp"
+
+namespace periporo {
+
+double stable_time_step(const Model& m) {
+  const int D = m.dimension;
+  const double pi = std::numbers::pi;
+  double dt = std::numeric_limits<double>::infinity();
+  for (Size i = 0; i < m.point_count(); ++i) {
+    const double M = m.materials[static_cast<Size>(m.material_of[i])].moduli.p_wave();
+    const double c = D == 3 ? 10.0 * M / (pi * std::pow(m.horizon, 4))
+                            : 8.0 * M / (pi * std::pow(m.horizon, 3));
+    double stiffness = 0;
+    for (Size b = m.bonds.offset[i]; b < m.bonds.offset[i + 1]; ++b) {
+      const Index j = m.bonds.neighbor[b];
+      double r2 = 0;
+      for (int d = 0; d < D; ++d) {
+        const double x = m.reference_position[D * j + d] - m.reference_position[D * i + d];
+        r2 += x * x;
+      }
+      // The bond-based part uses the full V_j (beta <= 1 makes this conservative).
+      stiffness += m.volume[j] * c / std::sqrt(r2) +
+                   m.bonds.weight[b] * (m.stabilization_modulus[i] + m.stabilization_modulus[j]);
+    }
+    if (stiffness > 0) dt = std::min(dt, std::sqrt(2.0 * m.density[i] / stiffness));
+  }
+  return dt;
+}
+
+}  // namespace periporo

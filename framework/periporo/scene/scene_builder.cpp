@@ -1,0 +1,439 @@
+#include "periporo/scene/scene_builder.hpp"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "periporo/base/registry.hpp"
+#include "periporo/discretization/bond_families.hpp"
+#include "periporo/geometry/lattice.hpp"
+#include "periporo/interfaces/influence_function.hpp"
+#include "periporo/interfaces/neighbor_search.hpp"
+#include "periporo/mechanics/stable_time_step.hpp"
+#include "periporo/plugin/plugin_loader.hpp"
+#include "periporo/scene/scene_schema.hpp"
+#include "periporo/scene/xml_document.hpp"
+#include "periporo/simulation/setup_context.hpp"
+
+namespace periporo {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string join(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+Vec3 to_point(const std::vector<double>& v) {
+  Vec3 p = Vec3::Zero();
+  for (std::size_t d = 0; d < v.size() && d < 3; ++d) p[static_cast<Eigen::Index>(d)] = v[d];
+  return p;
+}
+
+// Reads one scene; each read_* step validates its elements as it goes.
+class SceneReader {
+ public:
+  SceneReader(XmlDocument& doc, Registry& registry, PluginLoader& plugins, fs::path base)
+      : doc_(doc), registry_(registry), plugins_(plugins), base_(std::move(base)) {}
+
+  Scene read() {
+    read_root();
+    read_plugins();
+    auto sim = std::make_unique<Simulation>();
+    Model& m = sim->model;
+    m.dimension = dimension_;
+    read_discretization(m);
+    read_materials(m);
+    read_bodies_and_lattice(m);
+    build_bonds(m);
+    read_regions(m);
+    read_boundaries(m);
+    m.prepare();
+    read_integrator(*sim);
+    read_outputs(*sim);
+    Scene scene;
+    scene.title = title_;
+    scene.source = doc_.name();
+    std::ostringstream text;
+    doc_.root().print(text, "  ");
+    scene.text = text.str();
+    scene.simulation = std::move(sim);
+    return scene;
+  }
+
+ private:
+  // -- element helpers --
+  SourceLocation where(const pugi::xml_node& n) const { return doc_.where(n); }
+
+  Parameters params(const pugi::xml_node& n, const ParameterSchema& schema,
+                    const std::vector<std::string>& ignored = {}) const {
+    return validate_parameters(schema, XmlDocument::attributes(n), where(n), dimension_, ignored);
+  }
+
+  // Checks that the children of `parent` are among `allowed`.
+  void expect_children(const pugi::xml_node& parent, const std::vector<std::string>& allowed) const {
+    for (const auto& child : parent.children()) {
+      if (child.type() != pugi::node_element) continue;
+      const std::string name = child.name();
+      if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) continue;
+      const std::string hint = closest_name(name, allowed);
+      throw InputError(where(child), "unknown element <" + name + "> inside <" + parent.name() + ">" +
+                                         (hint.empty() ? "" : " (did you mean <" + hint + ">?)") +
+                                         "; expected: " + (allowed.empty() ? "(none)" : join(allowed)));
+    }
+  }
+
+  pugi::xml_node required_child(const char* name) const {
+    pugi::xml_node n = doc_.root().child(name);
+    if (!n)
+      throw InputError(where(doc_.root()), std::string("missing required element <") + name + ">");
+    return n;
+  }
+
+  template <class Base>
+  std::unique_ptr<Base> create(const Factory<Base>& factory, const pugi::xml_node& n,
+                               Parameters* out = nullptr) const {
+    const std::string type = n.attribute("type").value();
+    if (type.empty())
+      throw InputError(where(n), "missing attribute 'type'; known " + factory.kind() +
+                                     " types: " + join(factory.names()));
+    const auto& entry = factory.find(type, where(n));
+    Parameters p = params(n, entry.schema, {"type"});
+    auto object = entry.create(p);
+    if (out) *out = std::move(p);
+    return object;
+  }
+
+  // The component used when the scene omits its element, with its schema's defaults.
+  template <class Base>
+  std::unique_ptr<Base> create_default(const Factory<Base>& factory, const std::string& type) const {
+    const auto& entry = factory.find(type, where(doc_.root()));
+    return entry.create(validate_parameters(entry.schema, {}, where(doc_.root()), dimension_));
+  }
+
+  // -- sections --
+  void read_root() {
+    const auto root = doc_.root();
+    if (std::string(root.name()) != "periporo")
+      throw InputError(where(root), "the root element must be <periporo>, not <" +
+                                        std::string(root.name()) + ">");
+    expect_children(root, {"plugins", "discretization", "influence", "neighbor_search",
+                           "stabilization", "materials", "bodies", "regions", "integrator",
+                           "boundary_conditions", "outputs"});
+    const Parameters p = params(root, scene_schema::root());
+    dimension_ = static_cast<int>(p.integer("dimension"));
+    title_ = p.has("title") ? p.string("title") : "";
+  }
+
+  void read_plugins() {
+    const auto section = doc_.root().child("plugins");
+    if (!section) return;
+    expect_children(section, {"plugin"});
+    const Parameters sp = params(section, scene_schema::plugins());
+    if (sp.has("path")) {
+      std::stringstream dirs(sp.string("path"));
+      std::vector<fs::path> list;
+      for (std::string d; std::getline(dirs, d, ':');)
+        if (!d.empty()) list.push_back(fs::path(d).is_absolute() ? fs::path(d) : base_ / d);
+      for (auto it = list.rbegin(); it != list.rend(); ++it) plugins_.prepend_directory(*it);
+    }
+    for (const auto& n : section.children("plugin"))
+      plugins_.load(params(n, scene_schema::plugin()).string("name"), registry_, where(n));
+  }
+
+  void read_discretization(Model& m) {
+    const auto n = required_child("discretization");
+    expect_children(n, {});
+    const Parameters p = params(n, scene_schema::discretization());
+    m.spacing = p.real("spacing");
+    m.horizon = p.real("horizon_ratio") * m.spacing;
+    partial_volume_ = partial_volume_from_name(p.string("partial_volume"));
+    lattice_.dimension = dimension_;
+    lattice_.spacing = m.spacing;
+    if (p.has("origin")) lattice_.origin = to_point(p.real_list("origin"));
+    lattice_.jitter = p.real("jitter");
+    lattice_.seed = static_cast<unsigned>(p.integer("seed"));
+
+    const auto stab = doc_.root().child("stabilization");
+    if (stab) expect_children(stab, {});
+    const Parameters sp = stab ? params(stab, scene_schema::stabilization())
+                               : validate_parameters(scene_schema::stabilization(), {},
+                                                     where(doc_.root()), dimension_);
+    m.stabilization.coefficient = sp.real("coefficient");
+  }
+
+  void read_materials(Model& m) {
+    const auto section = required_child("materials");
+    expect_children(section, {"material"});
+    for (const auto& n : section.children("material")) {
+      Parameters p;
+      auto model = create(registry_.material, n, &p);
+      const std::string name = p.string("name");
+      if (material_index_.count(name))
+        throw InputError(where(n), "material '" + name + "' is defined twice");
+      material_index_[name] = static_cast<int>(m.materials.size());
+      MaterialBinding binding;
+      binding.name = name;
+      binding.density = p.real("density");
+      binding.moduli = model->elastic_moduli();
+      binding.model = std::move(model);
+      m.materials.push_back(std::move(binding));
+    }
+    if (m.materials.empty()) {
+      std::string hint = registry_.material.names().empty()
+                             ? " (no material types are registered: load a plugin with "
+                               "<plugins><plugin name=\"elastic\"/></plugins>)"
+                             : "";
+      throw InputError(where(section), "no <material> defined" + hint);
+    }
+  }
+
+  ShapePtr read_shape(const pugi::xml_node& n) const {
+    const std::string kind = n.name();
+    if (kind == "box") {
+      const Parameters p = params(n, scene_schema::box());
+      const Vec3 lo = to_point(p.real_list("lower")), hi = to_point(p.real_list("upper"));
+      for (int d = 0; d < dimension_; ++d)
+        if (!(hi[d] > lo[d])) p.fail("upper", "must exceed 'lower' in every component");
+      return make_box(lo, hi);
+    }
+    if (kind == "polygon") {
+      if (dimension_ != 2) throw InputError(where(n), "<polygon> is available in 2D scenes only");
+      const Parameters p = params(n, scene_schema::polygon());
+      const auto& v = p.real_list("points");
+      if (v.size() % 2 != 0 || v.size() < 6)
+        p.fail("points", "needs at least three vertices given as x y pairs");
+      std::vector<Eigen::Vector2d> vertices;
+      for (std::size_t k = 0; k < v.size(); k += 2) vertices.emplace_back(v[k], v[k + 1]);
+      return make_polygon(std::move(vertices));
+    }
+    if (kind == "circle" || kind == "sphere") {
+      if ((kind == "circle") != (dimension_ == 2))
+        throw InputError(where(n), "<" + kind + "> is for " + (kind == "circle" ? "2D" : "3D") +
+                                       " scenes; use <" + (dimension_ == 2 ? "circle" : "sphere") + ">");
+      const Parameters p = params(n, scene_schema::ball());
+      return make_ball(to_point(p.real_list("centre")), p.real("radius"));
+    }
+    if (kind == "union" || kind == "difference") {
+      params(n, scene_schema::none());
+      std::vector<ShapePtr> parts = read_shapes(n);
+      if (kind == "union") return make_union(std::move(parts));
+      ShapePtr base = std::move(parts.front());
+      parts.erase(parts.begin());
+      return make_difference(std::move(base), std::move(parts));
+    }
+    throw std::logic_error("read_shape called on <" + kind + ">");
+  }
+
+  std::vector<ShapePtr> read_shapes(const pugi::xml_node& parent) const {
+    expect_children(parent, shape_names());
+    std::vector<ShapePtr> shapes;
+    for (const auto& child : parent.children())
+      if (child.type() == pugi::node_element) shapes.push_back(read_shape(child));
+    if (shapes.empty())
+      throw InputError(where(parent), "needs at least one shape: " + join(shape_names()));
+    return shapes;
+  }
+
+  ShapePtr read_shape_union(const pugi::xml_node& parent) const {
+    auto shapes = read_shapes(parent);
+    return shapes.size() == 1 ? std::move(shapes.front()) : make_union(std::move(shapes));
+  }
+
+  static std::vector<std::string> shape_names() {
+    return {"box", "polygon", "circle", "sphere", "union", "difference"};
+  }
+
+  void read_bodies_and_lattice(Model& m) {
+    const auto section = required_child("bodies");
+    expect_children(section, {"body"});
+    std::vector<int> body_material;
+    std::vector<pugi::xml_node> body_nodes;
+    for (const auto& n : section.children("body")) {
+      const Parameters p = params(n, scene_schema::body());
+      const std::string mat = p.string("material");
+      if (!material_index_.count(mat)) {
+        std::vector<std::string> known;
+        for (const auto& [k, v] : material_index_) known.push_back(k);
+        p.fail("material", "unknown material '" + mat + "'; defined materials: " + join(known));
+      }
+      body_material.push_back(material_index_.at(mat));
+      bodies_.push_back(read_shape_union(n));
+      body_nodes.push_back(n);
+    }
+    if (bodies_.empty()) throw InputError(where(section), "no <body> defined");
+    std::vector<const Shape*> shapes;
+    for (const auto& b : bodies_) shapes.push_back(b.get());
+    const LatticePoints lattice = generate_lattice(lattice_, shapes);
+    std::vector<bool> used(bodies_.size(), false);
+    for (int b : lattice.body) used[static_cast<std::size_t>(b)] = true;
+    for (std::size_t b = 0; b < used.size(); ++b)
+      if (!used[b])
+        throw InputError(where(body_nodes[b]), "this body contains no lattice point (its shapes "
+                                               "are smaller than the spacing, or covered by "
+                                               "earlier bodies)");
+    m.reference_position = lattice.position;
+    m.allocate(lattice.size());
+    const double cell = std::pow(m.spacing, dimension_);  // unit thickness in 2D
+    for (Size i = 0; i < lattice.size(); ++i) {
+      const int mat = body_material[static_cast<std::size_t>(lattice.body[i])];
+      m.material_of[i] = mat;
+      m.volume[i] = cell;
+      m.density[i] = m.materials[static_cast<std::size_t>(mat)].density;
+      m.materials[static_cast<std::size_t>(mat)].points.push_back(static_cast<Index>(i));
+    }
+  }
+
+  void build_bonds(Model& m) {
+    const auto in = doc_.root().child("influence");
+    const auto ns = doc_.root().child("neighbor_search");
+    std::unique_ptr<InfluenceFunction> influence;
+    std::unique_ptr<NeighborSearch> search;
+    if (in) {
+      expect_children(in, {});
+      influence = create(registry_.influence, in);
+    } else {
+      influence = create_default(registry_.influence, "constant");
+    }
+    if (ns) {
+      expect_children(ns, {});
+      search = create(registry_.neighbor_search, ns);
+    } else {
+      search = create_default(registry_.neighbor_search, "cell_list");
+    }
+    const double cutoff = bond_cutoff(partial_volume_, m.horizon, m.spacing);
+    const NeighborLists lists = search->find(m.reference_position, dimension_, cutoff);
+    m.bonds = make_bond_families(lists, m.reference_position, dimension_, m.volume, *influence,
+                                 partial_volume_, m.horizon, m.spacing);
+  }
+
+  void read_regions(const Model& m) {
+    Region all{"all", {}, where(doc_.root())};
+    for (Size i = 0; i < m.point_count(); ++i) all.points.push_back(static_cast<Index>(i));
+    regions_["all"] = std::move(all);
+    const auto section = doc_.root().child("regions");
+    if (!section) return;
+    expect_children(section, {"region"});
+    for (const auto& n : section.children("region")) {
+      const Parameters p = params(n, scene_schema::region());
+      const std::string name = p.string("name");
+      if (regions_.count(name))
+        p.fail("name", "region '" + name + "' is defined twice (or is the built-in 'all')");
+      const ShapePtr shape = read_shape_union(n);
+      Region r{name, {}, where(n)};
+      for (Size i = 0; i < m.point_count(); ++i)
+        if (shape->contains(m.point_vector(m.reference_position, static_cast<Index>(i))))
+          r.points.push_back(static_cast<Index>(i));
+      if (r.points.empty())
+        throw InputError(where(n), "region '" + name + "' selects no points: its shapes contain "
+                                   "no point of the bodies (points sit at cell centres, "
+                                   "origin + (k + 1/2) dx)");
+      regions_[name] = std::move(r);
+    }
+  }
+
+  void read_boundaries(Model& m) {
+    const auto section = doc_.root().child("boundary_conditions");
+    if (!section) return;
+    expect_children(section, {"boundary"});
+    const SetupContext context(m, regions_);
+    for (const auto& n : section.children("boundary")) {
+      auto bc = create(registry_.boundary, n);
+      bc->bind(context);
+      m.boundaries.push_back(std::move(bc));
+    }
+  }
+
+  void read_integrator(Simulation& sim) {
+    const auto n = required_child("integrator");
+    expect_children(n, {});
+    Parameters p;
+    sim.integrator = create(registry_.integrator, n, &p);
+    sim.end_time = p.real("end_time");
+    const double estimate = stable_time_step(sim.model);
+    if (p.is_auto("time_step")) {
+      sim.time_step = p.real("safety_factor") * estimate;
+      std::ostringstream s;
+      s << "auto: " << p.real("safety_factor") << " x stable estimate " << estimate << " s";
+      sim.time_step_origin = s.str();
+    } else {
+      sim.time_step = p.real("time_step");
+      std::ostringstream s;
+      s << "scene (stable estimate " << estimate << " s)";
+      sim.time_step_origin = s.str();
+    }
+    if (!(sim.time_step > 0) || !std::isfinite(sim.time_step))
+      throw InputError(where(n), "the time step is not a positive finite number");
+  }
+
+  void read_outputs(Simulation& sim) {
+    const auto section = doc_.root().child("outputs");
+    if (!section) return;
+    expect_children(section, {"output"});
+    const SetupContext context(sim.model, regions_);
+    for (const auto& n : section.children("output")) {
+      Parameters p;
+      auto out = create(registry_.output, n, &p);
+      out->bind(context);
+      sim.outputs.push_back({n.attribute("type").value(), std::move(out), Schedule::from(p)});
+    }
+  }
+
+  XmlDocument& doc_;
+  Registry& registry_;
+  PluginLoader& plugins_;
+  fs::path base_;
+  int dimension_ = 2;
+  std::string title_;
+  LatticeSpec lattice_;
+  PartialVolume partial_volume_ = PartialVolume::linear;
+  std::map<std::string, int> material_index_;
+  std::vector<ShapePtr> bodies_;
+  std::map<std::string, Region> regions_;
+};
+
+Scene build(XmlDocument doc, Registry& registry, PluginLoader& plugins,
+            const SceneOptions& options, const fs::path& base) {
+  for (const auto& o : options.overrides) doc.apply_override(o);
+  return SceneReader(doc, registry, plugins, base).read();
+}
+
+}  // namespace
+
+Scene build_scene_from_file(const fs::path& file, Registry& registry, PluginLoader& plugins,
+                            const SceneOptions& options) {
+  return build(XmlDocument::from_file(file), registry, plugins, options,
+               fs::absolute(file).parent_path());
+}
+
+Scene build_scene_from_text(const std::string& text, const std::string& name, Registry& registry,
+                            PluginLoader& plugins, const SceneOptions& options) {
+  return build(XmlDocument(text, name), registry, plugins, options, fs::current_path());
+}
+
+std::vector<SceneElementDoc> scene_element_docs() {
+  using namespace scene_schema;
+  return {
+      {"periporo", "Root element of a scene.", root()},
+      {"periporo/plugins", "Plugin libraries to load (materials live in plugins).", plugins()},
+      {"periporo/plugins/plugin", "One plugin library.", plugin()},
+      {"periporo/discretization", "Lattice spacing, horizon and partial volumes (required).",
+       discretization()},
+      {"periporo/stabilization", "Zero-energy-mode control of the correspondence force "
+                                 "(optional; default coefficient 0.5).", stabilization()},
+      {"periporo/bodies/body", "A body: the union of its shapes, filled with lattice points of "
+                               "one material. Earlier bodies win where bodies overlap.", body()},
+      {"periporo/regions/region", "A named selection of points: those whose reference position "
+                                  "lies in the union of its shapes. 'all' is predefined.", region()},
+      {"box", "Shape: axis-aligned box.", box()},
+      {"polygon", "Shape: closed polygon (2D).", polygon()},
+      {"circle / sphere", "Shape: disk (2D) or ball (3D).", ball()},
+      {"union / difference", "Shape: union of the child shapes; first child minus the others.",
+       none()},
+  };
+}
+
+}  // namespace periporo

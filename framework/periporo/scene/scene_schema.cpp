@@ -1,0 +1,94 @@
+#include "periporo/scene/scene_schema.hpp"
+
+namespace periporo::scene_schema {
+
+ParameterSchema root() {
+  ParameterSchema s;
+  s.integer("dimension", "2 for plane strain (unit thickness), 3 for 3D.").at_least(2).at_most(3);
+  s.string("title", "Free text describing the scene.").optional();
+  return s;
+}
+
+ParameterSchema plugins() {
+  ParameterSchema s;
+  s.string("path", "Extra plugin directories (':'-separated, relative to the scene file), "
+                   "searched before PERIPORO_PLUGIN_PATH.")
+      .optional();
+  return s;
+}
+
+ParameterSchema plugin() {
+  ParameterSchema s;
+  s.string("name", "Plugin to load: file libperiporo_<name>.so on the plugin search path.");
+  return s;
+}
+
+ParameterSchema discretization() {
+  ParameterSchema s;
+  s.real("spacing", "m", "Lattice spacing dx; each point carries a cell of side dx.").positive();
+  s.real("horizon_ratio", "", "Horizon delta in units of dx (m = delta/dx); 3.015 avoids "
+                              "round-off deciding which lattice neighbours are bonded.")
+      .at_least(1.0)
+      .default_value("3.015");
+  s.choice("partial_volume", {"none", "linear", "linear_extended"},
+           "Partial-volume factor of cells cut by the horizon: none; linear ramp from 1 at "
+           "delta-dx/2 to 1/2 at delta (cutoff delta); linear ramp to 0 at delta+dx/2.")
+      .default_value("linear");
+  s.real_list("origin", "m", "A lattice node; cell centres sit at origin + (k + 1/2) dx.")
+      .length_is_dimension()
+      .optional();
+  s.real("jitter", "", "Random displacement of each point, as a fraction of dx (testing "
+                       "irregular point sets).")
+      .at_least(0)
+      .less_than(0.5)
+      .default_value("0");
+  s.integer("seed", "Seed of the jitter.").at_least(0).default_value("1");
+  return s;
+}
+
+ParameterSchema stabilization() {
+  ParameterSchema s;
+  s.real("coefficient", "", "C_s in G_i = C_s * 9K/m_i (3D) or C_s * 4(lambda+mu)/m_i "
+                            "(plane strain), the modulus of the G omega z term that controls "
+                            "zero-energy modes; 0 switches it off.")
+      .non_negative()
+      .default_value("0.5");
+  return s;
+}
+
+ParameterSchema body() {
+  ParameterSchema s;
+  s.string("name", "Name of the body (used in messages).").optional();
+  s.string("material", "Name of the material (see <materials>) of this body's points.");
+  return s;
+}
+
+ParameterSchema region() {
+  ParameterSchema s;
+  s.string("name", "Name by which boundary conditions and outputs refer to the region.");
+  return s;
+}
+
+ParameterSchema box() {
+  ParameterSchema s;
+  s.real_list("lower", "m", "Lower corner.").length_is_dimension();
+  s.real_list("upper", "m", "Upper corner.").length_is_dimension();
+  return s;
+}
+
+ParameterSchema polygon() {
+  ParameterSchema s;
+  s.real_list("points", "m", "Vertices 'x1 y1; x2 y2; ...' in order (2D only).");
+  return s;
+}
+
+ParameterSchema ball() {
+  ParameterSchema s;
+  s.real_list("centre", "m", "Centre.").length_is_dimension();
+  s.real("radius", "m", "Radius.").positive();
+  return s;
+}
+
+ParameterSchema none() { return {}; }
+
+}  // namespace periporo::scene_schema

@@ -1,0 +1,20 @@
+// Schemas of the scene's structural elements (root, discretization, shapes, ...).
+#pragma once
+
+#include "periporo/base/parameters.hpp"
+
+namespace periporo::scene_schema {
+
+ParameterSchema root();
+ParameterSchema plugins();
+ParameterSchema plugin();
+ParameterSchema discretization();
+ParameterSchema stabilization();
+ParameterSchema body();
+ParameterSchema region();
+ParameterSchema box();
+ParameterSchema polygon();
+ParameterSchema ball();
+ParameterSchema none();  // for <union>, <difference> and section elements
+
+}  // namespace periporo::scene_schema

@@ -1,0 +1,183 @@
+#include "periporo/simulation/model.hpp"
+
+#include <limits>
+
+#include "periporo/base/parallel.hpp"
+#include "periporo/mechanics/deformation_gradient.hpp"
+#include "periporo/mechanics/force_state.hpp"
+#include "periporo/mechanics/shape_tensor.hpp"
+
+namespace periporo {
+
+void Model::allocate(Size n) {
+  const Size nd = n * static_cast<Size>(dimension);
+  position = reference_position;
+  displacement.assign(nd, 0.0);
+  velocity.assign(nd, 0.0);
+  acceleration.assign(nd, 0.0);
+  force_density.assign(nd, 0.0);
+  body_force.assign(nd, 0.0);
+  volume.resize(n, 0.0);
+  density.resize(n, 0.0);
+  material_of.resize(n, 0);
+  shape_tensor_inverse.assign(n * dimension * dimension, 0.0);
+  stabilization_modulus.assign(n, 0.0);
+  deformation_gradient.assign(n, Mat3::Identity());
+  previous_deformation_gradient.assign(n, Mat3::Identity());
+  piola_stress.assign(n, Mat3::Zero());
+  bond_operator.assign(n * dimension * dimension, 0.0);
+}
+
+namespace {
+// Modulus of the stabilisation term for an isotropic full family (numerics.md 2.2):
+// 9K/m in 3D, 4(lambda + mu)/m in plane strain, with m the weighted volume.
+double stabilization_stiffness(int dimension, const ElasticModuli& e) {
+  return dimension == 3 ? 9.0 * e.bulk : 4.0 * (e.bulk + e.shear / 3.0);
+}
+}  // namespace
+
+void Model::prepare() {
+  const std::vector<double> weighted_volume = compute_shape_tensors(*this);
+  for (Size i = 0; i < point_count(); ++i) {
+    const auto& mat = materials[static_cast<Size>(material_of[i])];
+    stabilization_modulus[i] = stabilization.coefficient *
+                               stabilization_stiffness(dimension, mat.moduli) /
+                               weighted_volume[i];
+  }
+  for (auto& mat : materials) {
+    mat.state_stride = mat.model->state_size();
+    mat.state.assign(mat.points.size() * mat.state_stride, 0.0);
+    if (mat.state_stride > 0) mat.model->initialize_state(mat.state.data(), mat.points.size());
+  }
+  for (const auto& bc : boundaries) {
+    has_force_boundaries_ = has_force_boundaries_ || bc->applies_force();
+    has_motion_boundaries_ = has_motion_boundaries_ || bc->prescribes_motion();
+  }
+}
+
+namespace {
+StressUpdate batch_of(Model& m, MaterialBinding& mat, Size begin, Size end, double dt) {
+  StressUpdate u;
+  u.points = mat.points.data() + begin;
+  u.count = end - begin;
+  u.F_old = m.previous_deformation_gradient.data();
+  u.F_new = m.deformation_gradient.data();
+  u.P = m.piola_stress.data();
+  u.state = mat.state.data() + begin * mat.state_stride;
+  u.state_stride = mat.state_stride;
+  u.dt = dt;
+  return u;
+}
+}  // namespace
+
+void Model::compute_internal_force(double dt) {
+  std::swap(previous_deformation_gradient, deformation_gradient);
+  compute_deformation_gradient(*this);
+  for (auto& mat : materials) {
+    parallel_for_chunks(mat.points.size(), [&](Size begin, Size end) {
+      mat.model->update_stress(batch_of(*this, mat, begin, end, dt));
+    });
+  }
+  compute_bond_operator(*this);
+  compute_force_density(*this);
+}
+
+void Model::compute_body_force(double t) {
+  if (!has_force_boundaries_) return;
+  std::fill(body_force.begin(), body_force.end(), 0.0);
+  for (const auto& bc : boundaries)
+    if (bc->applies_force()) bc->add_force_density(*this, t);
+}
+
+void Model::assemble_acceleration(double t) {
+  const Size D = static_cast<Size>(dimension);
+  parallel_for_chunks(point_count(), [&](Size begin, Size end) {
+    for (Size i = begin; i < end; ++i) {
+      const double inv_rho = 1.0 / density[i];
+      for (Size d = D * i; d < D * (i + 1); ++d)
+        acceleration[d] = (force_density[d] + body_force[d] +
+                           (damping_force.empty() ? 0.0 : damping_force[d])) * inv_rho;
+    }
+  });
+  if (!has_motion_boundaries_) return;
+  for (const auto& bc : boundaries)
+    if (bc->prescribes_motion()) bc->impose_acceleration(*this, t);
+}
+
+void Model::update_positions() {
+  parallel_for_chunks(position.size(), [&](Size begin, Size end) {
+    for (Size k = begin; k < end; ++k) position[k] = reference_position[k] + displacement[k];
+  }, 4096);
+}
+
+double Model::kinetic_energy() const {
+  const Size D = static_cast<Size>(dimension);
+  return deterministic_sum(point_count(), [&](Size i) {
+    double v2 = 0;
+    for (Size d = D * i; d < D * (i + 1); ++d) v2 += velocity[d] * velocity[d];
+    return 0.5 * density[i] * volume[i] * v2;
+  });
+}
+
+double Model::stored_energy() const {
+  std::vector<double> energy(point_count(), 0.0);
+  for (const auto& mat : materials) {
+    std::vector<double> local(mat.points.size());
+    auto& self = const_cast<Model&>(*this);
+    auto& binding = const_cast<MaterialBinding&>(mat);
+    if (!mat.model->stored_energy(batch_of(self, binding, 0, mat.points.size(), 0.0),
+                                  local.data()))
+      return std::numeric_limits<double>::quiet_NaN();
+    for (Size k = 0; k < mat.points.size(); ++k) energy[mat.points[k]] = local[k];
+  }
+  return deterministic_sum(point_count(), [&](Size i) { return energy[i] * volume[i]; }) +
+         stabilization_energy();
+}
+
+namespace {
+template <int D>
+double stabilization_energy_of(const Model& m) {
+  const double* X = m.reference_position.data();
+  const double* x = m.position.data();
+  return deterministic_sum(m.point_count(), [&](Size i) {
+    if (m.stabilization_modulus[i] == 0.0) return 0.0;
+    const Mat<D> F = m.deformation_gradient[i].template topLeftCorner<D, D>();
+    double sum = 0;
+    for (Size b = m.bonds.offset[i]; b < m.bonds.offset[i + 1]; ++b) {
+      const Index j = m.bonds.neighbor[b];
+      const Vec<D> xi = vec_at<D>(X, j) - vec_at<D>(X, i);
+      const Vec<D> z = vec_at<D>(x, j) - vec_at<D>(x, i) - F * xi;
+      sum += m.bonds.weight[b] * z.squaredNorm();
+    }
+    return 0.5 * m.stabilization_modulus[i] * sum * m.volume[i];
+  });
+}
+}  // namespace
+
+double Model::stabilization_energy() const {
+  if (stabilization.coefficient <= 0) return 0.0;
+  return dimension == 2 ? stabilization_energy_of<2>(*this) : stabilization_energy_of<3>(*this);
+}
+
+double Model::reaction_density(Size k) const {
+  const Size i = k / static_cast<Size>(dimension);
+  return density[i] * acceleration[k] - force_density[k] - body_force[k] -
+         (damping_force.empty() ? 0.0 : damping_force[k]);
+}
+
+Vec3 Model::reaction_force(const std::vector<Index>& points) const {
+  Vec3 total = Vec3::Zero();
+  const Size D = static_cast<Size>(dimension);
+  for (Index i : points)
+    for (Size d = 0; d < D; ++d)
+      total[static_cast<Eigen::Index>(d)] += reaction_density(D * i + d) * volume[i];
+  return total;
+}
+
+Vec3 Model::point_vector(const std::vector<double>& field, Index i) const {
+  Vec3 v = Vec3::Zero();
+  for (int d = 0; d < dimension; ++d) v[d] = field[static_cast<Size>(dimension) * i + d];
+  return v;
+}
+
+}  // namespace periporo

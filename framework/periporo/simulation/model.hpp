@@ -1,0 +1,121 @@
+// The discrete body: points (structure of arrays), bonds, materials, boundary
+// conditions, and the force computation of one step. It knows no concrete material,
+// boundary condition or file format.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "periporo/base/types.hpp"
+#include "periporo/discretization/bond_families.hpp"
+#include "periporo/interfaces/boundary_condition.hpp"
+#include "periporo/interfaces/constitutive_model.hpp"
+
+namespace periporo {
+
+// One material of the scene with the points it owns and their state block.
+struct MaterialBinding {
+  std::string name;
+  std::unique_ptr<ConstitutiveModel> model;
+  double density = 0;
+  ElasticModuli moduli;
+  std::vector<Index> points;  // global indices, increasing
+  std::vector<double> state;  // state_stride values per point, in the order of `points`
+  Size state_stride = 0;
+};
+
+// A per-point field added by a module (for instance a pore pressure). It appears in
+// outputs under its name.
+struct ExtraField {
+  int components = 1;
+  std::vector<double> values;  // components per point
+  std::string doc;
+};
+
+// Running totals for the energy balance; only kept when an output asks for them.
+struct EnergyLedger {
+  bool enabled = false;
+  double external_work = 0;  // work of body forces, tractions and support reactions
+  std::vector<double> previous_external_force;  // per dof, force per volume at the last step
+};
+
+// The stabilisation of the correspondence force (numerics.md 2.2):
+// T = omega P K^-1 xi + G omega z, with G_i = coefficient * modulus / m_i.
+struct Stabilization {
+  double coefficient = 0;  // C_s; 0 switches the term off
+};
+
+class Model {
+ public:
+  // -- configuration --
+  int dimension = 2;
+  double spacing = 0;  // dx
+  double horizon = 0;  // delta
+  Stabilization stabilization;
+
+  // -- per point, `dimension` components each --
+  std::vector<double> reference_position;  // X
+  std::vector<double> position;            // x = X + u
+  std::vector<double> displacement;        // u
+  std::vector<double> velocity;            // v
+  std::vector<double> acceleration;        // a
+  std::vector<double> force_density;       // L, internal force per reference volume
+  std::vector<double> body_force;          // b, external force per reference volume
+  std::vector<double> damping_force;       // d, numerical damping force per volume (empty
+                                           // unless the integrator uses local damping)
+  // -- per point, scalars --
+  std::vector<double> volume;    // reference cell volume (dx^2 per unit thickness in 2D)
+  std::vector<double> density;   // rho
+  std::vector<int> material_of;  // index into `materials`
+  // -- per point, tensors --
+  std::vector<double> shape_tensor_inverse;      // K^-1, D*D each
+  std::vector<double> stabilization_modulus;     // G_i
+  std::vector<Mat3> deformation_gradient;        // F at the current step
+  std::vector<Mat3> previous_deformation_gradient;
+  std::vector<Mat3> piola_stress;                // P
+  std::vector<double> bond_operator;             // scratch: P K^-1 - G F (D*D each)
+
+  BondFamilies bonds;
+  std::vector<MaterialBinding> materials;
+  std::vector<std::unique_ptr<BoundaryCondition>> boundaries;
+  std::map<std::string, ExtraField> extra_fields;
+  EnergyLedger energy;
+
+  double time = 0;
+  long step = 0;
+
+  Size point_count() const { return volume.size(); }
+
+  // Allocates every per-point array for n points (reference positions must be set).
+  void allocate(Size n);
+  // Shape tensors, stabilisation moduli, F = 1 and the material states (after bonds).
+  void prepare();
+
+  // F from the current positions, the stress update, and the internal force density L.
+  void compute_internal_force(double dt);
+  // b from the force-applying boundary conditions at time t.
+  void compute_body_force(double t);
+  // a = (L + b + d) / rho, then the prescribed components.
+  void assemble_acceleration(double t);
+  // x = X + u for every point.
+  void update_positions();
+
+  // Total kinetic energy, stored (material + stabilisation) energy.
+  double kinetic_energy() const;
+  double stored_energy() const;
+  double stabilization_energy() const;
+  // Force that the supports exert on these points, sum of (rho a - L - b - d) V
+  // (zero contribution from free components).
+  Vec3 reaction_force(const std::vector<Index>& points) const;
+  // Support reaction per volume on one degree of freedom.
+  double reaction_density(Size dof) const;
+  Vec3 point_vector(const std::vector<double>& field, Index i) const;
+
+ private:
+  bool has_force_boundaries_ = false;
+  bool has_motion_boundaries_ = false;
+};
+
+}  // namespace periporo

@@ -1,0 +1,35 @@
+#include "periporo/simulation/simulation.hpp"
+
+#include <cmath>
+
+namespace periporo {
+
+long Simulation::total_steps() const {
+  return static_cast<long>(std::ceil(end_time / time_step - 1e-9));
+}
+
+void Simulation::write_due_outputs(bool final_step) {
+  for (auto& o : outputs) {
+    const bool due = o.schedule.due(model.step, model.time, time_step);
+    if (due || final_step) o.output->write(model);
+  }
+}
+
+void Simulation::run(const std::filesystem::path& directory,
+                     const std::function<void(const Progress&)>& progress) {
+  for (auto& o : outputs) model.energy.enabled = model.energy.enabled || o.output->needs_energy();
+  for (auto& o : outputs) o.output->open(directory);
+  integrator->initialize(model);
+  const long steps = total_steps();
+  write_due_outputs(steps == 0);
+  for (long n = 0; n < steps; ++n) {
+    integrator->step(model, time_step);
+    const bool last = n + 1 == steps;
+    // The final write happens once: write_due_outputs writes when due or final.
+    write_due_outputs(last);
+    if (progress) progress({model.step, steps, model.time, end_time});
+  }
+  for (auto& o : outputs) o.output->close();
+}
+
+}  // namespace periporo

@@ -1,0 +1,49 @@
+// A runnable simulation: the model, its integrator, the time stepping and the outputs
+// with their schedules. Built from a scene by SceneBuilder, or by hand in tests.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "periporo/base/schedule.hpp"
+#include "periporo/interfaces/integrator.hpp"
+#include "periporo/interfaces/output.hpp"
+#include "periporo/simulation/model.hpp"
+
+namespace periporo {
+
+struct ScheduledOutput {
+  std::string type;
+  std::unique_ptr<Output> output;
+  Schedule schedule;
+};
+
+struct Progress {
+  long step = 0;
+  long total_steps = 0;
+  double time = 0;
+  double end_time = 0;
+};
+
+class Simulation {
+ public:
+  Model model;
+  std::unique_ptr<Integrator> integrator;
+  double time_step = 0;
+  double end_time = 0;
+  std::string time_step_origin;  // "scene" or "estimate x safety"
+  std::vector<ScheduledOutput> outputs;
+
+  long total_steps() const;
+  // Opens the outputs in `directory` (which must exist), runs to end_time, closes them.
+  void run(const std::filesystem::path& directory,
+           const std::function<void(const Progress&)>& progress = {});
+
+ private:
+  void write_due_outputs(bool final_step);
+};
+
+}  // namespace periporo

@@ -1,0 +1,4 @@
+periporo_add_plugin(elastic hencky_elastic.cpp linear_elastic.cpp plugin.cpp)
+target_include_directories(periporo_elastic PRIVATE ${PROJECT_SOURCE_DIR})
+set_target_properties(periporo_elastic PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PERIPORO_BUILD_PLUGIN_DIR})
+periporo_target_options(periporo_elastic)

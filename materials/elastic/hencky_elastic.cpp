@@ -1,0 +1,38 @@
+// Finite-strain Hencky elasticity: tau = K ln J 1 + 2 mu dev(ln V), P = tau F^-T.
+// Exactly objective (tau depends on b = F F^T only), so rigid rotations give zero stress.
+#include <Eigen/LU>
+
+#include "materials/elastic/elastic_materials.hpp"
+#include "periporo/constitutive/elastic_moduli.hpp"
+#include "periporo/constitutive/hencky.hpp"
+
+namespace periporo::elastic {
+
+HenckyElastic::HenckyElastic(const Parameters& p) : moduli_(elastic_moduli_from(p)) {}
+
+ParameterSchema HenckyElastic::schema() { return elastic_moduli_schema(); }
+
+const char* HenckyElastic::summary() {
+  return "Finite-strain isotropic Hencky elasticity (the elastic part of the plasticity "
+         "models); objective under large rotations.";
+}
+
+void HenckyElastic::update_stress(const StressUpdate& batch) const {
+  for (Size k = 0; k < batch.count; ++k) {
+    const Index i = batch.points[k];
+    const Mat3& F = batch.F_new[i];
+    const hencky::Principal pr = hencky::decompose(F * F.transpose());
+    const Mat3 tau = hencky::assemble(hencky::principal_kirchhoff(pr.log_strain, moduli_), pr.axes);
+    batch.P[i] = tau * F.inverse().transpose();
+  }
+}
+
+bool HenckyElastic::stored_energy(const StressUpdate& batch, double* energy) const {
+  for (Size k = 0; k < batch.count; ++k) {
+    const Mat3& F = batch.F_new[batch.points[k]];
+    energy[k] = hencky::energy(hencky::decompose(F * F.transpose()).log_strain, moduli_);
+  }
+  return true;
+}
+
+}  // namespace periporo::elastic

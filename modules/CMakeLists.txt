@@ -1,0 +1,16 @@
+# Built-in implementations of the core's interfaces. An OBJECT library: every object is
+# linked into the program, so each module's static registration always runs.
+add_library(periporo_modules OBJECT
+  influence/influence_functions.cpp
+  neighbor/cell_list.cpp
+  neighbor/kd_tree.cpp
+  integrators/explicit_newmark.cpp
+  boundary/prescribed_motion.cpp
+  boundary/surface_loads.cpp
+  output/point_fields.cpp
+  output/vtk_series.cpp
+  output/csv_histories.cpp
+)
+target_include_directories(periporo_modules PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(periporo_modules PUBLIC periporo_core PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+periporo_target_options(periporo_modules)

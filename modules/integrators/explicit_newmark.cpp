@@ -1,0 +1,130 @@
+// Explicit Newmark (beta = 0, gamma = 1/2), written as velocity Verlet kick-drift-kick
+// (numerics.md 4.1), with optional damping:
+//  - mass: mass-proportional viscous damping -alpha rho v in the centred form of
+//    numerics.md 4.3 / 10.1 (the second half-kick is implicit in v, so the scheme stays
+//    second order and explicit);
+//  - local: Cundall's non-viscous damping -alpha |f| sign(v) per component, evaluated
+//    with the half-step velocity (quasi-static use only).
+#include <cmath>
+
+#include "periporo/base/parallel.hpp"
+#include "periporo/base/registry.hpp"
+#include "periporo/interfaces/integrator.hpp"
+#include "periporo/simulation/model.hpp"
+
+namespace periporo {
+namespace {
+
+class ExplicitNewmark final : public Integrator {
+ public:
+  explicit ExplicitNewmark(const Parameters& p)
+      : damping_(p.string("damping")), alpha_(p.real("damping_coefficient")) {
+    if (damping_ != "none" && alpha_ == 0)
+      p.fail("damping_coefficient", "must be positive when damping = " + damping_);
+  }
+  static ParameterSchema schema() {
+    ParameterSchema s;
+    s.choice("damping", {"none", "mass", "local"},
+             "none; mass: viscous -alpha rho v (alpha in 1/s); local: Cundall -alpha |f| "
+             "sign(v) (alpha dimensionless, 0.7-0.8 typical, quasi-static only).")
+        .default_value("none");
+    s.real("damping_coefficient", "1/s or -", "alpha of the chosen damping.")
+        .non_negative()
+        .default_value("0");
+    return s;
+  }
+  static const char* summary() {
+    return "Explicit Newmark (velocity Verlet), second order, optionally damped.";
+  }
+
+  void initialize(Model& m) override {
+    m.update_positions();
+    m.compute_internal_force(0.0);
+    m.compute_body_force(m.time);
+    m.assemble_acceleration(m.time);
+    if (m.energy.enabled) m.energy.previous_external_force = external_force(m);
+  }
+
+  void step(Model& m, double dt) override {
+    std::vector<double> u_old;
+    if (m.energy.enabled) u_old = m.displacement;
+    half_kick_and_drift(m, dt);
+    const double t = m.time + dt;
+    for (const auto& bc : m.boundaries)
+      if (bc->prescribes_motion()) bc->impose_motion(m, t);
+    m.update_positions();
+    m.compute_internal_force(dt);
+    m.compute_body_force(t);
+    if (damping_ == "local") add_local_damping(m);
+    m.assemble_acceleration(t);
+    second_half_kick(m, dt);
+    for (const auto& bc : m.boundaries)
+      if (bc->prescribes_motion()) bc->impose_motion(m, t);
+    if (m.energy.enabled) account_external_work(m, u_old);
+    m.time = t;
+    ++m.step;
+  }
+
+ private:
+  // v_{n+1/2} = v_n + dt/2 a_n (times (1 - alpha dt/2) on v_n with mass damping);
+  // u_{n+1} = u_n + dt v_{n+1/2}.
+  void half_kick_and_drift(Model& m, double dt) const {
+    const double keep = damping_ == "mass" ? 1.0 - 0.5 * alpha_ * dt : 1.0;
+    parallel_for_chunks(m.velocity.size(), [&](Size begin, Size end) {
+      for (Size k = begin; k < end; ++k) {
+        m.velocity[k] = keep * m.velocity[k] + 0.5 * dt * m.acceleration[k];
+        m.displacement[k] += dt * m.velocity[k];
+      }
+    }, 4096);
+  }
+
+  // v_{n+1} = (v_{n+1/2} + dt/2 a_{n+1}) / (1 + alpha dt/2) with mass damping.
+  void second_half_kick(Model& m, double dt) const {
+    const double scale = damping_ == "mass" ? 1.0 / (1.0 + 0.5 * alpha_ * dt) : 1.0;
+    parallel_for_chunks(m.velocity.size(), [&](Size begin, Size end) {
+      for (Size k = begin; k < end; ++k)
+        m.velocity[k] = scale * (m.velocity[k] + 0.5 * dt * m.acceleration[k]);
+    }, 4096);
+  }
+
+  void add_local_damping(Model& m) const {
+    m.damping_force.resize(m.velocity.size());
+    parallel_for_chunks(m.velocity.size(), [&](Size begin, Size end) {
+      for (Size k = begin; k < end; ++k) {
+        const double f = m.force_density[k] + m.body_force[k];
+        const double v = m.velocity[k];
+        const double sign = v > 0 ? 1.0 : (v < 0 ? -1.0 : 0.0);
+        m.damping_force[k] = -alpha_ * std::abs(f) * sign;
+      }
+    }, 4096);
+  }
+
+  // External force per volume on every dof: body forces plus support reactions.
+  static std::vector<double> external_force(const Model& m) {
+    std::vector<double> f(m.velocity.size());
+    for (Size k = 0; k < f.size(); ++k) f[k] = m.body_force[k] + m.reaction_density(k);
+    return f;
+  }
+
+  // Trapezoidal work of the external forces over the step (numerics.md 4.2 diagnostic).
+  static void account_external_work(Model& m, const std::vector<double>& u_old) {
+    std::vector<double> f = external_force(m);
+    const Size D = static_cast<Size>(m.dimension);
+    double work = 0;
+    for (Size k = 0; k < f.size(); ++k)
+      work += 0.5 * (f[k] + m.energy.previous_external_force[k]) * (m.displacement[k] - u_old[k]) *
+              m.volume[k / D];
+    m.energy.external_work += work;
+    m.energy.previous_external_force = std::move(f);
+  }
+
+  std::string damping_;
+  double alpha_;
+};
+
+const BuiltinRegistration registration([](Registry& r) {
+  r.integrator.add<ExplicitNewmark>("explicit_newmark");
+});
+
+}  // namespace
+}  // namespace periporo

@@ -1,0 +1,118 @@
+// CSV histories: the loading curve of a region (mean displacement and the support
+// reaction on it) and the energy balance of the whole body.
+#include <fstream>
+#include <iomanip>
+
+#include "periporo/base/registry.hpp"
+#include "periporo/interfaces/output.hpp"
+#include "periporo/simulation/model.hpp"
+#include "periporo/simulation/setup_context.hpp"
+
+namespace periporo {
+namespace {
+
+class CsvFile {
+ public:
+  void open(const std::filesystem::path& path, const std::string& header) {
+    if (std::filesystem::exists(path))
+      throw RunError("refusing to overwrite " + path.string() + " (two outputs share a file name?)");
+    path_ = path;
+    out_.open(path);
+    if (!out_) throw RunError("cannot create " + path.string());
+    out_ << header << "\n" << std::setprecision(12);
+  }
+  std::ofstream& row() { return out_; }
+  void end_row() {
+    out_ << "\n";
+    out_.flush();
+    if (!out_) throw RunError("could not write " + path_.string());
+  }
+
+ private:
+  std::filesystem::path path_;
+  std::ofstream out_;
+};
+
+class RegionHistory final : public Output {
+ public:
+  explicit RegionHistory(const Parameters& p) : parameters_(p) {}
+  static ParameterSchema schema() {
+    ParameterSchema s;
+    s.string("region", "Region whose mean displacement and support reaction are written.");
+    s.string("file", "CSV file name (default: REGION_history.csv).").optional();
+    return s;
+  }
+  static const char* summary() {
+    return "CSV of a region's mean displacement and support reaction force (per unit "
+           "thickness in 2D) against time: the loading curve.";
+  }
+  void bind(const SetupContext& context) override {
+    points_ = context.region(parameters_).points;
+    dimension_ = context.model().dimension;
+  }
+  void open(const std::filesystem::path& directory) override {
+    const std::string file = parameters_.has("file") ? parameters_.string("file")
+                                                     : parameters_.string("region") + "_history.csv";
+    const char* axes = "xyz";
+    std::string header = "step,time";
+    for (int d = 0; d < dimension_; ++d) header += std::string(",mean_u") + axes[d];
+    for (int d = 0; d < dimension_; ++d) header += std::string(",reaction_") + axes[d];
+    csv_.open(directory / file, header);
+  }
+  void write(const Model& m) override {
+    Vec3 mean = Vec3::Zero();
+    for (Index i : points_) mean += m.point_vector(m.displacement, i);
+    mean /= static_cast<double>(points_.size());
+    const Vec3 reaction = m.reaction_force(points_);
+    auto& row = csv_.row();
+    row << m.step << "," << m.time;
+    for (int d = 0; d < dimension_; ++d) row << "," << mean[d];
+    for (int d = 0; d < dimension_; ++d) row << "," << reaction[d];
+    csv_.end_row();
+  }
+
+ private:
+  Parameters parameters_;
+  std::vector<Index> points_;
+  int dimension_ = 2;
+  CsvFile csv_;
+};
+
+class EnergyHistory final : public Output {
+ public:
+  explicit EnergyHistory(const Parameters& p) : file_(p.string("file")) {}
+  static ParameterSchema schema() {
+    ParameterSchema s;
+    s.string("file", "CSV file name.").default_value("energy.csv");
+    return s;
+  }
+  static const char* summary() {
+    return "CSV of kinetic, stored (material + stabilisation) energy, external work and "
+           "their balance against time.";
+  }
+  bool needs_energy() const override { return true; }
+  void open(const std::filesystem::path& directory) override {
+    csv_.open(directory / file_,
+              "step,time,kinetic,stored,stabilization,external_work,balance");
+  }
+  void write(const Model& m) override {
+    const double kinetic = m.kinetic_energy(), stored = m.stored_energy();
+    auto& row = csv_.row();
+    row << m.step << "," << m.time << "," << kinetic << "," << stored << ","
+        << m.stabilization_energy() << "," << m.energy.external_work << ","
+        << kinetic + stored - m.energy.external_work;
+    csv_.end_row();
+  }
+
+ private:
+  std::string file_;
+  CsvFile csv_;
+};
+
+const BuiltinRegistration registration([](Registry& r) {
+  r.output.add<RegionHistory>("region_history");
+  r.output.add<EnergyHistory>("energy_history");
+});
+
+}  // namespace
+}  // namespace periporo

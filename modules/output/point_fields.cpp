@@ -1,0 +1,81 @@
+#include "modules/output/point_fields.hpp"
+
+#include "periporo/base/parallel.hpp"
+
+namespace periporo {
+
+namespace {
+
+PointField vector_field(const std::string& name, const std::string& doc,
+                        std::vector<double> Model::*member) {
+  return {name, 3, doc, [member](const Model& m, std::vector<double>& out) {
+            const auto& field = m.*member;
+            const Size D = static_cast<Size>(m.dimension);
+            out.assign(m.point_count() * 3, 0.0);
+            for (Size i = 0; i < m.point_count(); ++i)
+              for (Size d = 0; d < D; ++d) out[3 * i + d] = field[D * i + d];
+          }};
+}
+
+PointField tensor_field(const std::string& name, const std::string& doc,
+                        std::function<Mat3(const Model&, Size)> tensor) {
+  return {name, 9, doc, [tensor](const Model& m, std::vector<double>& out) {
+            out.assign(m.point_count() * 9, 0.0);
+            parallel_for_chunks(m.point_count(), [&](Size begin, Size end) {
+              for (Size i = begin; i < end; ++i) {
+                const Mat3 T = tensor(m, i);
+                for (int r = 0; r < 3; ++r)
+                  for (int c = 0; c < 3; ++c) out[9 * i + 3 * static_cast<Size>(r) + static_cast<Size>(c)] = T(r, c);
+              }
+            });
+          }};
+}
+
+PointField scalar_field(const std::string& name, const std::string& doc,
+                        std::function<double(const Model&, Size)> value) {
+  return {name, 1, doc, [value](const Model& m, std::vector<double>& out) {
+            out.resize(m.point_count());
+            for (Size i = 0; i < m.point_count(); ++i) out[i] = value(m, i);
+          }};
+}
+
+}  // namespace
+
+std::vector<PointField> available_point_fields(const Model& model) {
+  std::vector<PointField> fields = {
+      vector_field("displacement", "u (m)", &Model::displacement),
+      vector_field("velocity", "v (m/s)", &Model::velocity),
+      vector_field("acceleration", "a (m/s^2)", &Model::acceleration),
+      vector_field("force_density", "internal force per reference volume L (N/m^3)",
+                   &Model::force_density),
+      tensor_field("stress", "Cauchy stress sigma = P F^T / J (Pa), tension positive",
+                   [](const Model& m, Size i) {
+                     const Mat3& F = m.deformation_gradient[i];
+                     return Mat3(m.piola_stress[i] * F.transpose() / F.determinant());
+                   }),
+      tensor_field("first_piola_stress", "P (Pa)",
+                   [](const Model& m, Size i) { return m.piola_stress[i]; }),
+      tensor_field("deformation_gradient", "nonlocal F",
+                   [](const Model& m, Size i) { return m.deformation_gradient[i]; }),
+      scalar_field("J", "det F",
+                   [](const Model& m, Size i) { return m.deformation_gradient[i].determinant(); }),
+      scalar_field("material_id", "index of the material in <materials>",
+                   [](const Model& m, Size i) { return static_cast<double>(m.material_of[i]); }),
+      scalar_field("volume", "reference volume (m^3; m^2 per unit thickness in 2D)",
+                   [](const Model& m, Size i) { return m.volume[i]; }),
+  };
+  for (const auto& [name, extra] : model.extra_fields) {
+    const std::string key = name;
+    fields.push_back({name, extra.components, extra.doc, [key](const Model& m, std::vector<double>& out) {
+                        out = m.extra_fields.at(key).values;
+                      }});
+  }
+  return fields;
+}
+
+std::vector<std::string> core_point_field_names() {
+  return {"displacement", "velocity", "acceleration", "force_density", "stress",
+          "first_piola_stress", "deformation_gradient", "J", "material_id", "volume"};
+}
+
+}  // namespace periporo
