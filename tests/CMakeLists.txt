@@ -1,1 +1,40 @@
+find_package(Catch2 REQUIRED)
+include(Catch)
 
+add_library(periporo_test_support STATIC support/scene_fixture.cpp support/catch_main.cpp)
+target_include_directories(periporo_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support ${PROJECT_SOURCE_DIR})
+# periporo_modules is linked into each test program directly (not through this static
+# library), so that every module object and its registration is kept.
+target_link_libraries(periporo_test_support PUBLIC periporo_core Catch2::Catch2)
+target_include_directories(periporo_test_support PUBLIC $<TARGET_PROPERTY:periporo_modules,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(periporo_test_support PUBLIC
+  PERIPORO_TEST_PLUGIN_DIR="${PERIPORO_BUILD_PLUGIN_DIR}"
+  PERIPORO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+periporo_target_options(periporo_test_support)
+
+# One executable per test folder; every TEST_CASE becomes a ctest test with the folder
+# as its label (ctest -L unit, -L verification, -L regression).
+function(periporo_test_suite label)
+  add_executable(test_${label} ${ARGN})
+  target_link_libraries(test_${label} PRIVATE periporo_test_support periporo_modules)
+  add_dependencies(test_${label} periporo_elastic)
+  periporo_target_options(test_${label})
+  catch_discover_tests(test_${label} TEST_PREFIX "${label}: " PROPERTIES LABELS ${label})
+endfunction()
+
+periporo_test_suite(unit
+  unit/test_parameters.cpp
+  unit/test_neighbor_search.cpp
+  unit/test_time_function.cpp
+  unit/test_plugins.cpp
+  unit/test_geometry.cpp)
+periporo_test_suite(verification
+  verification/test_affine_patch.cpp
+  verification/test_quadratic_patch.cpp
+  verification/test_rigid_rotation.cpp
+  verification/test_wave_speed.cpp)
+periporo_test_suite(regression
+  regression/test_determinism.cpp
+  regression/test_bad_input.cpp)
+
+add_subdirectory(cli)

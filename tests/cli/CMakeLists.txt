@@ -1,0 +1,23 @@
+# End-to-end checks of the periporo program: exit codes, messages, and that bad input
+# writes nothing. Each runs tests/cli/expect.sh.
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
+set(exe $<TARGET_FILE:periporo>)
+set(data ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
+
+function(periporo_cli_test name)
+  add_test(NAME "cli: ${name}" COMMAND bash ${expect} ${exe} ${ARGN})
+  set_tests_properties("cli: ${name}" PROPERTIES LABELS cli)
+endfunction()
+
+periporo_cli_test("version" 0 "periporo 0\\.1" -- --version)
+periporo_cli_test("help" 0 "usage: periporo run" -- --help)
+periporo_cli_test("unknown command" 2 "unknown command 'rnu'" -- rnu)
+periporo_cli_test("check a valid scene" 0 "ok: the scene is valid" -- check ${PROJECT_SOURCE_DIR}/examples/tutorial/compression_block.xml)
+periporo_cli_test("run the tutorial" 0 "done .* steps" -- run ${PROJECT_SOURCE_DIR}/examples/tutorial/compression_block.xml --set integrator.end_time=0.02 -o @OUT@)
+periporo_cli_test("bad attribute writes nothing" 2 "bad_attribute.xml:16: <material>: unknown attribute 'bulk_modulos'" -- run ${data}/bad_attribute.xml -o @OUT@)
+periporo_cli_test("unknown type lists names" 2 "unknown boundary condition type 'prescribed_velocty' \\(did you mean 'prescribed_velocity'\\?\\).*known: body_force, prescribed_displacement, prescribed_velocity, pressure, traction" -- run ${data}/unknown_type.xml -o @OUT@)
+periporo_cli_test("missing plugin" 2 "plugin 'elastc' not found" -- check ${data}/missing_plugin.xml)
+periporo_cli_test("missing scene file" 2 "cannot open the scene file" -- check ${data}/does_not_exist.xml)
+periporo_cli_test("bad thread count" 2 "--threads needs a positive integer" -- run ${data}/bad_attribute.xml --threads 0)
+periporo_cli_test("existing output folder is refused" 2 "already holds files" -- run ${PROJECT_SOURCE_DIR}/examples/tutorial/compression_block.xml -o @FULL@)
+periporo_cli_test("xml reference is current" 0 ".*" -- @DIFF@ ${PROJECT_SOURCE_DIR}/docs/xml-reference.md)

@@ -1,0 +1,50 @@
+#include "scene_fixture.hpp"
+
+#include "periporo/simulation/model.hpp"
+
+namespace periporo::testing {
+
+namespace {
+std::string substitute(std::string text, const std::map<std::string, std::string>& values) {
+  for (const auto& [key, value] : values) {
+    const std::string token = "{" + key + "}";
+    for (auto at = text.find(token); at != std::string::npos; at = text.find(token))
+      text.replace(at, token.size(), value);
+  }
+  return text;
+}
+}  // namespace
+
+std::string block_scene(int dimension, const std::map<std::string, std::string>& values,
+                        const std::string& extra) {
+  std::map<std::string, std::string> v = {
+      {"spacing", "0.1"}, {"ratio", "3.015"}, {"partial_volume", "linear"},
+      {"jitter", "0"}, {"influence", "constant"}, {"stabilization", "0"},
+      {"material", "hencky_elastic"}, {"bulk", "1e6"}, {"shear", "6e5"}, {"density", "1000"},
+      {"lower", dimension == 2 ? "0 0" : "0 0 0"}, {"upper", dimension == 2 ? "2 1" : "1 1 1"},
+      {"end_time", "0"}, {"time_step", "auto"}, {"neighbor_search", "cell_list"}};
+  for (const auto& [key, value] : values) v[key] = value;
+  const std::string text =
+      "<periporo dimension=\"" + std::to_string(dimension) + "\">\n"
+      "  <plugins><plugin name=\"elastic\"/></plugins>\n"
+      "  <discretization spacing=\"{spacing}\" horizon_ratio=\"{ratio}\" "
+      "partial_volume=\"{partial_volume}\" jitter=\"{jitter}\"/>\n"
+      "  <influence type=\"{influence}\"/>\n"
+      "  <neighbor_search type=\"{neighbor_search}\"/>\n"
+      "  <stabilization coefficient=\"{stabilization}\"/>\n"
+      "  <materials><material name=\"m\" type=\"{material}\" density=\"{density}\" "
+      "bulk_modulus=\"{bulk}\" shear_modulus=\"{shear}\"/></materials>\n"
+      "  <bodies><body material=\"m\"><box lower=\"{lower}\" upper=\"{upper}\"/></body></bodies>\n"
+      "  <integrator type=\"explicit_newmark\" time_step=\"{time_step}\" end_time=\"{end_time}\"/>\n" +
+      extra + "</periporo>\n";
+  return substitute(substitute(text, v), v);
+}
+
+bool is_interior(const Model& m, Index i, double margin, const Vec3& lower, const Vec3& upper) {
+  const Vec3 X = m.point_vector(m.reference_position, i);
+  for (int d = 0; d < m.dimension; ++d)
+    if (X[d] - lower[d] < margin || upper[d] - X[d] < margin) return false;
+  return true;
+}
+
+}  // namespace periporo::testing
