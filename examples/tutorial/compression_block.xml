@@ -34,7 +34,7 @@
 
   <boundary_conditions>
     <boundary type="prescribed_velocity" region="top_platen" component="y" value="-0.05"
-              time_function="smooth_ramp" ramp_time="0.05"/>
+              time_function="smooth_ramp" ramp_time="0.2"/>
     <boundary type="prescribed_displacement" region="top_platen" component="x" value="0"/>
     <boundary type="prescribed_displacement" region="bottom_platen" component="x" value="0"/>
     <boundary type="prescribed_displacement" region="bottom_platen" component="y" value="0"/>
