@@ -1,1 +1,6 @@
-
+add_executable(bench_step bench_step.cpp ${PROJECT_SOURCE_DIR}/tests/support/scene_fixture.cpp)
+target_include_directories(bench_step PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench_step PRIVATE periporo_core periporo_modules)
+target_compile_definitions(bench_step PRIVATE PERIPORO_TEST_PLUGIN_DIR="${PERIPORO_BUILD_PLUGIN_DIR}")
+add_dependencies(bench_step periporo_elastic)
+periporo_target_options(bench_step)

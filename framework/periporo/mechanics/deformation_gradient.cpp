@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "periporo/base/error.hpp"
+#include "periporo/base/multiversion.hpp"
 #include "periporo/base/parallel.hpp"
 #include "periporo/simulation/model.hpp"
 
@@ -14,7 +15,7 @@ namespace {
 
 // sum_j w_ij (field_j - field_i) (x) xi_ij for the family of i.
 template <int D>
-Mat<D> bond_moment(const Model& m, const double* field, Size i) {
+PERIPORO_ALWAYS_INLINE Mat<D> bond_moment(const Model& m, const double* field, Size i) {
   const auto& bonds = m.bonds;
   const double* X = m.reference_position.data();
   const Vec<D> Xi = vec_at<D>(X, i);
@@ -30,7 +31,7 @@ Mat<D> bond_moment(const Model& m, const double* field, Size i) {
 }
 
 template <int D>
-Mat3 embed(const Mat<D>& A, double out_of_plane) {
+PERIPORO_ALWAYS_INLINE Mat3 embed(const Mat<D>& A, double out_of_plane) {
   Mat3 F = Mat3::Zero();
   F.template topLeftCorner<D, D>() = A;
   if constexpr (D == 2) F(2, 2) = out_of_plane;
@@ -43,28 +44,33 @@ void record_first(std::atomic<Size>& first, Size i) {
   }
 }
 
+// F for points [begin, end); the first point with det F <= 0 goes into first_bad.
 template <int D>
-void compute(Model& m) {
-  const Size n = m.point_count();
-  std::atomic<Size> first_bad{n};
-  parallel_for_chunks(n, [&](Size begin, Size end) {
-    for (Size i = begin; i < end; ++i) {
-      const Mat<D> F = bond_moment<D>(m, m.position.data(), i) *
-                       mat_at<D>(m.shape_tensor_inverse.data(), i);
-      const double J = F.determinant();
-      if (!(J > 0.0) || !std::isfinite(J)) record_first(first_bad, i);
-      m.deformation_gradient[i] = embed<D>(F, 1.0);
-    }
-  });
-  if (first_bad.load() < n) {
-    const Size i = first_bad.load();
-    std::ostringstream msg;
-    msg << "step " << m.step << ", t = " << m.time << " s: point " << i << " at reference (";
-    for (int d = 0; d < D; ++d) msg << (d ? ", " : "") << m.reference_position[D * i + d];
-    msg << ") has J = det F = " << m.deformation_gradient[i].determinant()
-        << " (must be positive and finite): the body inverted or the run went unstable";
-    throw RunError(msg.str());
+PERIPORO_ALWAYS_INLINE void gradient_chunk(Model& m, Size begin, Size end, std::atomic<Size>& first_bad) {
+  for (Size i = begin; i < end; ++i) {
+    const Mat<D> F = bond_moment<D>(m, m.position.data(), i) *
+                     mat_at<D>(m.shape_tensor_inverse.data(), i);
+    const double J = F.determinant();
+    if (!(J > 0.0) || !std::isfinite(J)) record_first(first_bad, i);
+    m.deformation_gradient[i] = embed<D>(F, 1.0);
   }
+}
+
+PERIPORO_MULTIVERSION void gradient_chunk_2d(Model& m, Size begin, Size end, std::atomic<Size>& bad) {
+  gradient_chunk<2>(m, begin, end, bad);
+}
+PERIPORO_MULTIVERSION void gradient_chunk_3d(Model& m, Size begin, Size end, std::atomic<Size>& bad) {
+  gradient_chunk<3>(m, begin, end, bad);
+}
+
+template <int D>
+[[noreturn]] void report_inverted(const Model& m, Size i) {
+  std::ostringstream msg;
+  msg << "step " << m.step << ", t = " << m.time << " s: point " << i << " at reference (";
+  for (int d = 0; d < D; ++d) msg << (d ? ", " : "") << m.reference_position[D * i + d];
+  msg << ") has J = det F = " << m.deformation_gradient[i].determinant()
+      << " (must be positive and finite): the body inverted or the run went unstable";
+  throw RunError(msg.str());
 }
 
 template <int D>
@@ -82,7 +88,14 @@ std::vector<Mat3> rate(const Model& m) {
 }  // namespace
 
 void compute_deformation_gradient(Model& model) {
-  model.dimension == 2 ? compute<2>(model) : compute<3>(model);
+  const Size n = model.point_count();
+  std::atomic<Size> first_bad{n};
+  const bool plane = model.dimension == 2;
+  parallel_for_chunks(n, [&](Size begin, Size end) {
+    plane ? gradient_chunk_2d(model, begin, end, first_bad) : gradient_chunk_3d(model, begin, end, first_bad);
+  });
+  if (first_bad.load() < n)
+    plane ? report_inverted<2>(model, first_bad.load()) : report_inverted<3>(model, first_bad.load());
 }
 
 std::vector<Mat3> compute_deformation_gradient_rate(const Model& model) {

@@ -1,5 +1,6 @@
 #include "periporo/mechanics/force_state.hpp"
 
+#include "periporo/base/multiversion.hpp"
 #include "periporo/base/parallel.hpp"
 #include "periporo/simulation/model.hpp"
 
@@ -19,36 +20,42 @@ void bond_operator(Model& m) {
   });
 }
 
+// L for points [begin, end).
 template <int D, bool Stabilized>
-void force_density(Model& m) {
+PERIPORO_ALWAYS_INLINE void force_chunk(Model& m, Size begin, Size end) {
   const auto& bonds = m.bonds;
   const double* X = m.reference_position.data();
   const double* x = m.position.data();
   const double* B = m.bond_operator.data();
   const double* G = m.stabilization_modulus.data();
   double* L = m.force_density.data();
-  parallel_for_chunks(m.point_count(), [&](Size begin, Size end) {
-    for (Size i = begin; i < end; ++i) {
-      const Vec<D> Xi = vec_at<D>(X, i);
-      const Vec<D> xi_pos = vec_at<D>(x, i);
-      const Mat<D> Bi = mat_at<D>(B, i);
-      Vec<D> bond_sum = Vec<D>::Zero();   // sum_j w B_j xi
-      Vec<D> xi_sum = Vec<D>::Zero();     // sum_j w xi
-      Vec<D> stretch_sum = Vec<D>::Zero();  // sum_j w (G_i + G_j) Y
-      for (Size b = bonds.offset[i]; b < bonds.offset[i + 1]; ++b) {
-        const Index j = bonds.neighbor[b];
-        const double w = bonds.weight[b];
-        const Vec<D> xi = w * (vec_at<D>(X, j) - Xi);
-        bond_sum.noalias() += mat_at<D>(B, j) * xi;
-        xi_sum += xi;
-        if constexpr (Stabilized)
-          stretch_sum += (G[i] + G[j]) * (vec_at<D>(x, j) - xi_pos) * w;
-      }
-      Vec<D> Li = Bi * xi_sum + bond_sum;
-      if constexpr (Stabilized) Li += stretch_sum;
-      vec_at<D>(L, i) = Li;
+  for (Size i = begin; i < end; ++i) {
+    const Vec<D> Xi = vec_at<D>(X, i);
+    const Vec<D> xi_pos = vec_at<D>(x, i);
+    Vec<D> bond_sum = Vec<D>::Zero();     // sum_j w B_j xi
+    Vec<D> xi_sum = Vec<D>::Zero();       // sum_j w xi
+    Vec<D> stretch_sum = Vec<D>::Zero();  // sum_j w (G_i + G_j) Y
+    for (Size b = bonds.offset[i]; b < bonds.offset[i + 1]; ++b) {
+      const Index j = bonds.neighbor[b];
+      const double w = bonds.weight[b];
+      const Vec<D> xi = w * (vec_at<D>(X, j) - Xi);
+      bond_sum.noalias() += mat_at<D>(B, j) * xi;
+      xi_sum += xi;
+      if constexpr (Stabilized) stretch_sum += (w * (G[i] + G[j])) * (vec_at<D>(x, j) - xi_pos);
     }
-  });
+    Vec<D> Li = mat_at<D>(B, i) * xi_sum + bond_sum;
+    if constexpr (Stabilized) Li += stretch_sum;
+    vec_at<D>(L, i) = Li;
+  }
+}
+
+PERIPORO_MULTIVERSION void force_chunk_2d(Model& m, Size begin, Size end) { force_chunk<2, false>(m, begin, end); }
+PERIPORO_MULTIVERSION void force_chunk_3d(Model& m, Size begin, Size end) { force_chunk<3, false>(m, begin, end); }
+PERIPORO_MULTIVERSION void stabilized_force_chunk_2d(Model& m, Size begin, Size end) {
+  force_chunk<2, true>(m, begin, end);
+}
+PERIPORO_MULTIVERSION void stabilized_force_chunk_3d(Model& m, Size begin, Size end) {
+  force_chunk<3, true>(m, begin, end);
 }
 
 }  // namespace
@@ -59,10 +66,9 @@ void compute_bond_operator(Model& model) {
 
 void compute_force_density(Model& model) {
   const bool stabilized = model.stabilization.coefficient > 0;
-  if (model.dimension == 2)
-    stabilized ? force_density<2, true>(model) : force_density<2, false>(model);
-  else
-    stabilized ? force_density<3, true>(model) : force_density<3, false>(model);
+  auto* chunk = model.dimension == 2 ? (stabilized ? stabilized_force_chunk_2d : force_chunk_2d)
+                                     : (stabilized ? stabilized_force_chunk_3d : force_chunk_3d);
+  parallel_for_chunks(model.point_count(), [&](Size begin, Size end) { chunk(model, begin, end); });
 }
 
 }  // namespace periporo

@@ -73,13 +73,17 @@ StressUpdate batch_of(Model& m, MaterialBinding& mat, Size begin, Size end, doub
 void Model::compute_internal_force(double dt) {
   std::swap(previous_deformation_gradient, deformation_gradient);
   compute_deformation_gradient(*this);
+  update_stress(dt);
+  compute_bond_operator(*this);
+  compute_force_density(*this);
+}
+
+void Model::update_stress(double dt) {
   for (auto& mat : materials) {
     parallel_for_chunks(mat.points.size(), [&](Size begin, Size end) {
       mat.model->update_stress(batch_of(*this, mat, begin, end, dt));
     });
   }
-  compute_bond_operator(*this);
-  compute_force_density(*this);
 }
 
 void Model::compute_body_force(double t) {

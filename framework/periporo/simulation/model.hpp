@@ -95,6 +95,8 @@ class Model {
 
   // F from the current positions, the stress update, and the internal force density L.
   void compute_internal_force(double dt);
+  // The stress update alone (every material on its own points), for F already computed.
+  void update_stress(double dt);
   // b from the force-applying boundary conditions at time t.
   void compute_body_force(double t);
   // a = (L + b + d) / rho, then the prescribed components.

@@ -1,0 +1,86 @@
+// Times the full explicit elastic step (Hencky elasticity, stabilisation on, constant
+// influence, linear partial volumes) on a 3D cube of 30^3 = 27 000 points and a 2D
+// plane-strain block of 165^2 = 27 225 points, horizon 3.015 dx, with 1 and 2 threads.
+// Prints nanoseconds per bond per step (bonds counted per point: each pair twice),
+// steps per second, and the split between deformation gradient, constitutive update
+// and force.
+//
+// usage: bench_step [--steps N] [--threads-max T]
+#include <tbb/global_control.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <thread>
+
+#include "periporo/interfaces/integrator.hpp"
+#include "periporo/mechanics/deformation_gradient.hpp"
+#include "periporo/mechanics/force_state.hpp"
+#include "periporo/simulation/model.hpp"
+#include "scene_fixture.hpp"
+
+using namespace periporo;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+template <class Work>
+double time_per_call(int repeats, Work&& work) {
+  work();  // warm-up
+  const auto start = Clock::now();
+  for (int r = 0; r < repeats; ++r) work();
+  return seconds_since(start) / repeats;
+}
+
+void bench(int D, int steps, int threads) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  testing::Environment env;
+  const char* upper = D == 3 ? "3 3 3" : "16.5 16.5";
+  Scene scene = env.build(testing::block_scene(D, {{"upper", upper}, {"stabilization", "0.5"}}));
+  Simulation& sim = *scene.simulation;
+  Model& m = sim.model;
+  // A small non-uniform initial velocity so every point deforms.
+  for (Size k = 0; k < m.velocity.size(); ++k) m.velocity[k] = 1e-3 * std::sin(0.37 * double(k));
+  sim.integrator->initialize(m);
+  const double dt = sim.time_step;
+
+  const double t_step = time_per_call(steps, [&] { sim.integrator->step(m, dt); });
+  const int reps = std::max(3, steps / 2);
+  const double t_F = time_per_call(reps, [&] { compute_deformation_gradient(m); });
+  const double t_stress = time_per_call(reps, [&] { m.update_stress(dt); });
+  const double t_force = time_per_call(reps, [&] {
+    compute_bond_operator(m);
+    compute_force_density(m);
+  });
+  const double bonds = double(m.bonds.bond_count());
+  std::printf("%dD  points %7zu  bonds %9zu (%5.1f/point)  threads %d  steps %d\n", D,
+              m.point_count(), m.bonds.bond_count(), bonds / double(m.point_count()), threads, steps);
+  std::printf("    full step      %8.3f ms   %6.2f ns/bond/step   %7.1f steps/s\n", 1e3 * t_step,
+              1e9 * t_step / bonds, 1.0 / t_step);
+  std::printf("    deformation F  %8.3f ms   %6.2f ns/bond\n", 1e3 * t_F, 1e9 * t_F / bonds);
+  std::printf("    constitutive   %8.3f ms   %6.1f ns/point\n", 1e3 * t_stress,
+              1e9 * t_stress / double(m.point_count()));
+  std::printf("    force          %8.3f ms   %6.2f ns/bond\n", 1e3 * t_force, 1e9 * t_force / bonds);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int steps = 50;
+  int threads_max = static_cast<int>(std::thread::hardware_concurrency());
+  for (int k = 1; k + 1 < argc; k += 2) {
+    const std::string a = argv[k];
+    if (a == "--steps") steps = std::atoi(argv[k + 1]);
+    else if (a == "--threads-max") threads_max = std::atoi(argv[k + 1]);
+  }
+  std::printf("bench_step: Hencky elastic, stabilisation 0.5, constant influence, delta = 3.015 dx\n");
+  for (int D : {3, 2})
+    for (int threads = 1; threads <= std::min(2, threads_max); ++threads) bench(D, steps, threads);
+  return 0;
+}
