@@ -6,12 +6,11 @@
 //    force per reference area is -p J F^-T N, with N the reference outward normal and F
 //    the point's deformation gradient.
 #include "periporo/base/registry.hpp"
+#include "periporo/base/tensor.hpp"
 #include "periporo/base/time_function.hpp"
 #include "periporo/interfaces/boundary_condition.hpp"
 #include "periporo/simulation/model.hpp"
 #include "periporo/simulation/setup_context.hpp"
-
-#include <Eigen/LU>
 
 namespace periporo {
 namespace {
@@ -93,8 +92,7 @@ class Pressure final : public SurfaceLoad {
   void add_force_density(Model& m, double t) const override {
     const double scale = -pressure_ * function_.value(t) / thickness_;
     for (Index i : points_) {
-      const Mat3& F = m.deformation_gradient[i];
-      const Vec3 area = F.determinant() * F.inverse().transpose() * normal_;
+      const Vec3 area = cofactor(m.deformation_gradient[i]) * normal_;
       for (int d = 0; d < dimension_; ++d)
         m.body_force[static_cast<Size>(dimension_) * i + static_cast<Size>(d)] += scale * area[d];
     }
