@@ -3,7 +3,7 @@
 // plane-strain block of 165^2 = 27 225 points, horizon 3.015 dx, with 1 and 2 threads.
 // Prints nanoseconds per bond per step (bonds counted per point: each pair twice),
 // steps per second, and the split between deformation gradient, constitutive update
-// and force.
+// and force. Each figure is the best of five timings.
 //
 // usage: bench_step [--steps N] [--threads-max T]
 #include <tbb/global_control.h>
@@ -29,12 +29,18 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// Best of five timings of `repeats` calls, per call. The minimum is the figure least
+// disturbed by other load on a shared (virtual) machine.
 template <class Work>
 double time_per_call(int repeats, Work&& work) {
   work();  // warm-up
-  const auto start = Clock::now();
-  for (int r = 0; r < repeats; ++r) work();
-  return seconds_since(start) / repeats;
+  double best = 1e300;
+  for (int trial = 0; trial < 5; ++trial) {
+    const auto start = Clock::now();
+    for (int r = 0; r < repeats; ++r) work();
+    best = std::min(best, seconds_since(start) / repeats);
+  }
+  return best;
 }
 
 void bench(int D, int steps, int threads) {
@@ -51,6 +57,7 @@ void bench(int D, int steps, int threads) {
 
   const double t_step = time_per_call(steps, [&] { sim.integrator->step(m, dt); });
   const int reps = std::max(3, steps / 2);
+  // (the 5 trials of `steps` steps advance the model by 5 * steps + 1 steps in all)
   const double t_F = time_per_call(reps, [&] { compute_deformation_gradient(m); });
   const double t_stress = time_per_call(reps, [&] { m.update_stress(dt); });
   const double t_force = time_per_call(reps, [&] {
@@ -72,7 +79,7 @@ void bench(int D, int steps, int threads) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int steps = 50;
+  int steps = 20;
   int threads_max = static_cast<int>(std::thread::hardware_concurrency());
   for (int k = 1; k + 1 < argc; k += 2) {
     const std::string a = argv[k];

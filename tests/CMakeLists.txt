@@ -28,7 +28,8 @@ periporo_test_suite(unit
   unit/test_time_function.cpp
   unit/test_plugins.cpp
   unit/test_geometry.cpp
-  unit/test_surface_loads.cpp)
+  unit/test_surface_loads.cpp
+  unit/test_hencky.cpp)
 periporo_test_suite(verification
   verification/test_affine_patch.cpp
   verification/test_quadratic_patch.cpp

@@ -3,10 +3,23 @@
 #include <Eigen/LU>
 
 #include "materials/elastic/elastic_materials.hpp"
+#include "periporo/base/multiversion.hpp"
 #include "periporo/constitutive/elastic_moduli.hpp"
 #include "periporo/constitutive/hencky.hpp"
 
 namespace periporo::elastic {
+
+namespace {
+PERIPORO_MULTIVERSION void hencky_stress(const StressUpdate& batch, const ElasticModuli& moduli) {
+  for (Size k = 0; k < batch.count; ++k) {
+    const Index i = batch.points[k];
+    const Mat3& F = batch.F_new[i];
+    const hencky::Principal pr = hencky::decompose(F * F.transpose());
+    const Mat3 tau = hencky::assemble(hencky::principal_kirchhoff(pr.log_strain, moduli), pr.axes);
+    batch.P[i] = tau * F.inverse().transpose();
+  }
+}
+}  // namespace
 
 HenckyElastic::HenckyElastic(const Parameters& p) : moduli_(elastic_moduli_from(p)) {}
 
@@ -17,15 +30,7 @@ const char* HenckyElastic::summary() {
          "models); objective under large rotations.";
 }
 
-void HenckyElastic::update_stress(const StressUpdate& batch) const {
-  for (Size k = 0; k < batch.count; ++k) {
-    const Index i = batch.points[k];
-    const Mat3& F = batch.F_new[i];
-    const hencky::Principal pr = hencky::decompose(F * F.transpose());
-    const Mat3 tau = hencky::assemble(hencky::principal_kirchhoff(pr.log_strain, moduli_), pr.axes);
-    batch.P[i] = tau * F.inverse().transpose();
-  }
-}
+void HenckyElastic::update_stress(const StressUpdate& batch) const { hencky_stress(batch, moduli_); }
 
 bool HenckyElastic::stored_energy(const StressUpdate& batch, double* energy) const {
   for (Size k = 0; k < batch.count; ++k) {

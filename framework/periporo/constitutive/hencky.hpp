@@ -18,7 +18,28 @@ struct Principal {
   Mat3 axes;        // columns n_A
 };
 
+namespace detail {
+// Closed-form eigen-decomposition of the in-plane block of b when b13 = b23 = 0, the
+// plane-strain case: two square roots instead of a general 3x3 solver.
+inline Principal decompose_plane(const Mat3& b) {
+  const double mean = 0.5 * (b(0, 0) + b(1, 1));
+  const double half_diff = 0.5 * (b(0, 0) - b(1, 1));
+  const double radius = std::sqrt(half_diff * half_diff + b(0, 1) * b(0, 1));
+  const double major = mean + radius, minor = mean - radius;
+  // Eigenvector of the major value from whichever row of (b - major 1) is better conditioned.
+  Eigen::Vector2d v = half_diff >= 0 ? Eigen::Vector2d(radius + half_diff, b(0, 1))
+                                     : Eigen::Vector2d(b(0, 1), radius - half_diff);
+  const double length = v.norm();
+  v = length > 0 ? Eigen::Vector2d(v / length) : Eigen::Vector2d(1.0, 0.0);
+  Principal p;
+  p.log_strain = 0.5 * Vec3(std::log(major), std::log(minor), std::log(b(2, 2)));
+  p.axes << v.x(), -v.y(), 0.0, v.y(), v.x(), 0.0, 0.0, 0.0, 1.0;
+  return p;
+}
+}  // namespace detail
+
 inline Principal decompose(const Mat3& b) {
+  if (b(0, 2) == 0.0 && b(1, 2) == 0.0) return detail::decompose_plane(b);
   Eigen::SelfAdjointEigenSolver<Mat3> eig;
   eig.computeDirect(b);
   Principal p;

@@ -355,9 +355,12 @@ class SceneReader {
     sim.end_time = p.real("end_time");
     const double estimate = stable_time_step(sim.model);
     if (p.is_auto("time_step")) {
-      sim.time_step = p.real("safety_factor") * estimate;
+      // The largest step not above safety x estimate that divides end_time exactly.
+      const double bound = p.real("safety_factor") * estimate;
+      const double steps = sim.end_time > 0 ? std::ceil(sim.end_time / bound - 1e-12) : 1.0;
+      sim.time_step = sim.end_time > 0 ? sim.end_time / steps : bound;
       std::ostringstream s;
-      s << "auto: " << p.real("safety_factor") << " x stable estimate " << estimate << " s";
+      s << "auto: <= " << p.real("safety_factor") << " x stable estimate " << estimate << " s";
       sim.time_step_origin = s.str();
     } else {
       sim.time_step = p.real("time_step");
