@@ -7,6 +7,7 @@
 //    with the half-step velocity (quasi-static use only).
 #include <cmath>
 
+#include "periporo/base/error.hpp"
 #include "periporo/base/parallel.hpp"
 #include "periporo/base/registry.hpp"
 #include "periporo/interfaces/integrator.hpp"
@@ -46,21 +47,28 @@ class ExplicitNewmark final : public Integrator {
   }
 
   void step(Model& m, double dt) override {
-    std::vector<double> u_old;
-    if (m.energy.enabled) u_old = m.displacement;
+    // The state at the start of the step, restored if the step fails (the run then
+    // stops with its last good state). F at the start is kept by the model itself.
+    u_start_ = m.displacement;
+    v_start_ = m.velocity;
     half_kick_and_drift(m, dt);
     const double t = m.time + dt;
     for (const auto& bc : m.boundaries)
       if (bc->prescribes_motion()) bc->impose_motion(m, t);
     m.update_positions();
-    m.compute_internal_force(dt);
+    try {
+      m.compute_internal_force(dt);
+    } catch (const RunError&) {
+      restore_start(m);
+      throw;
+    }
     m.compute_body_force(t);
     if (damping_ == "local") add_local_damping(m);
     m.assemble_acceleration(t);
     second_half_kick(m, dt);
     for (const auto& bc : m.boundaries)
       if (bc->prescribes_motion()) bc->impose_motion(m, t);
-    if (m.energy.enabled) account_external_work(m, u_old);
+    if (m.energy.enabled) account_external_work(m, u_start_);
     m.time = t;
     ++m.step;
   }
@@ -118,8 +126,16 @@ class ExplicitNewmark final : public Integrator {
     m.energy.previous_external_force = std::move(f);
   }
 
+  void restore_start(Model& m) const {
+    m.displacement = u_start_;
+    m.velocity = v_start_;
+    m.update_positions();
+    std::swap(m.deformation_gradient, m.previous_deformation_gradient);
+  }
+
   std::string damping_;
   double alpha_;
+  std::vector<double> u_start_, v_start_;
 };
 
 const BuiltinRegistration registration([](Registry& r) {

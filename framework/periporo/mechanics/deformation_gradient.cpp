@@ -66,7 +66,8 @@ PERIPORO_MULTIVERSION void gradient_chunk_3d(Model& m, Size begin, Size end, std
 template <int D>
 [[noreturn]] void report_inverted(const Model& m, Size i) {
   std::ostringstream msg;
-  msg << "step " << m.step << ", t = " << m.time << " s: point " << i << " at reference (";
+  msg << "during step " << m.step + 1 << " (from t = " << m.time << " s): point " << i
+      << " at reference (";
   for (int d = 0; d < D; ++d) msg << (d ? ", " : "") << m.reference_position[D * i + d];
   msg << ") has J = det F = " << m.deformation_gradient[i].determinant()
       << " (must be positive and finite): the body inverted or the run went unstable";

@@ -1,6 +1,9 @@
 #include "periporo/simulation/simulation.hpp"
 
 #include <cmath>
+#include <sstream>
+
+#include "periporo/base/error.hpp"
 
 namespace periporo {
 
@@ -23,7 +26,18 @@ void Simulation::run(const std::filesystem::path& directory,
   const long steps = total_steps();
   write_due_outputs(steps == 0);
   for (long n = 0; n < steps; ++n) {
-    integrator->step(model, time_step);
+    try {
+      integrator->step(model, time_step);
+    } catch (const RunError& e) {
+      // The integrator left the model at the start of the failed step: write it.
+      for (auto& o : outputs) o.output->write(model);
+      for (auto& o : outputs) o.output->close();
+      std::ostringstream msg;
+      msg << e.what() << "\ntime step " << time_step << " s [" << time_step_origin
+          << "]\nthe last good state (step " << model.step << ", t = " << model.time
+          << " s) was written to every output";
+      throw RunError(msg.str());
+    }
     const bool last = n + 1 == steps;
     // The final write happens once: write_due_outputs writes when due or final.
     write_due_outputs(last);
