@@ -2,34 +2,36 @@
 #pragma once
 
 #include "periporo/base/parameters.hpp"
+#include "periporo/constitutive/elastic_moduli.hpp"
 #include "periporo/interfaces/constitutive_model.hpp"
 
 namespace periporo::elastic {
 
-class HenckyElastic final : public ConstitutiveModel {
+// Shared part: isotropic constants from (K, G) or (E, nu), and their schema.
+class IsotropicElastic : public ConstitutiveModel {
  public:
-  explicit HenckyElastic(const Parameters& p);
-  static ParameterSchema schema();
-  static const char* summary();
+  explicit IsotropicElastic(const Parameters& p) : moduli_(elastic_moduli_from(p)) {}
+  static ParameterSchema schema() { return elastic_moduli_schema(); }
   ElasticModuli elastic_moduli() const override { return moduli_; }
-  void update_stress(const StressUpdate& batch) const override;
-  bool stored_energy(const StressUpdate& batch, double* energy) const override;
 
- private:
+ protected:
   ElasticModuli moduli_;
 };
 
-class LinearElastic final : public ConstitutiveModel {
+class HenckyElastic final : public IsotropicElastic {
  public:
-  explicit LinearElastic(const Parameters& p);
-  static ParameterSchema schema();
+  using IsotropicElastic::IsotropicElastic;
   static const char* summary();
-  ElasticModuli elastic_moduli() const override { return moduli_; }
   void update_stress(const StressUpdate& batch) const override;
   bool stored_energy(const StressUpdate& batch, double* energy) const override;
+};
 
- private:
-  ElasticModuli moduli_;
+class LinearElastic final : public IsotropicElastic {
+ public:
+  using IsotropicElastic::IsotropicElastic;
+  static const char* summary();
+  void update_stress(const StressUpdate& batch) const override;
+  bool stored_energy(const StressUpdate& batch, double* energy) const override;
 };
 
 }  // namespace periporo::elastic

@@ -4,7 +4,6 @@
 
 #include "materials/elastic/elastic_materials.hpp"
 #include "periporo/base/multiversion.hpp"
-#include "periporo/constitutive/elastic_moduli.hpp"
 #include "periporo/constitutive/hencky.hpp"
 
 namespace periporo::elastic {
@@ -20,10 +19,6 @@ PERIPORO_MULTIVERSION void hencky_stress(const StressUpdate& batch, const Elasti
   }
 }
 }  // namespace
-
-HenckyElastic::HenckyElastic(const Parameters& p) : moduli_(elastic_moduli_from(p)) {}
-
-ParameterSchema HenckyElastic::schema() { return elastic_moduli_schema(); }
 
 const char* HenckyElastic::summary() {
   return "Finite-strain isotropic Hencky elasticity (the elastic part of the plasticity "

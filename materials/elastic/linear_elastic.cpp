@@ -2,13 +2,8 @@
 // sigma = lambda tr(eps) 1 + 2 mu eps with eps = sym(F - 1), used directly as P.
 // Not objective: use it only for small displacements and rotations.
 #include "materials/elastic/elastic_materials.hpp"
-#include "periporo/constitutive/elastic_moduli.hpp"
 
 namespace periporo::elastic {
-
-LinearElastic::LinearElastic(const Parameters& p) : moduli_(elastic_moduli_from(p)) {}
-
-ParameterSchema LinearElastic::schema() { return elastic_moduli_schema(); }
 
 const char* LinearElastic::summary() {
   return "Small-strain linear elasticity (P = sigma(sym(F - 1))), for verification only.";
