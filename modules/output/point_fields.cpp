@@ -1,5 +1,9 @@
 #include "modules/output/point_fields.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "periporo/base/parallel.hpp"
 
 namespace periporo {
@@ -39,6 +43,11 @@ PointField scalar_field(const std::string& name, const std::string& doc,
           }};
 }
 
+Mat3 cauchy(const Model& m, Size i) {
+  const Mat3& F = m.deformation_gradient[i];
+  return m.piola_stress[i] * F.transpose() / F.determinant();
+}
+
 }  // namespace
 
 std::vector<PointField> available_point_fields(const Model& model) {
@@ -49,14 +58,18 @@ std::vector<PointField> available_point_fields(const Model& model) {
       vector_field("force_density", "internal force per reference volume L (N/m^3)",
                    &Model::force_density),
       tensor_field("stress", "Cauchy stress sigma = P F^T / J (Pa), tension positive",
-                   [](const Model& m, Size i) {
-                     const Mat3& F = m.deformation_gradient[i];
-                     return Mat3(m.piola_stress[i] * F.transpose() / F.determinant());
-                   }),
+                   [](const Model& m, Size i) { return cauchy(m, i); }),
       tensor_field("first_piola_stress", "P (Pa)",
                    [](const Model& m, Size i) { return m.piola_stress[i]; }),
       tensor_field("deformation_gradient", "nonlocal F",
                    [](const Model& m, Size i) { return m.deformation_gradient[i]; }),
+      scalar_field("mean_stress", "Cauchy mean stress tr(sigma)/3 (Pa), tension positive",
+                   [](const Model& m, Size i) { return cauchy(m, i).trace() / 3.0; }),
+      scalar_field("deviatoric_stress", "q = sqrt(3/2) |dev sigma| (Pa)",
+                   [](const Model& m, Size i) {
+                     const Mat3 s = cauchy(m, i);
+                     return std::sqrt(1.5) * (s - s.trace() / 3.0 * Mat3::Identity()).norm();
+                   }),
       scalar_field("J", "det F",
                    [](const Model& m, Size i) { return m.deformation_gradient[i].determinant(); }),
       scalar_field("material_id", "index of the material in <materials>",
@@ -64,6 +77,27 @@ std::vector<PointField> available_point_fields(const Model& model) {
       scalar_field("volume", "reference volume (m^3; m^2 per unit thickness in 2D)",
                    [](const Model& m, Size i) { return m.volume[i]; }),
   };
+  // Fields reported by the materials; NaN on points of materials that lack the field.
+  std::vector<std::string> material_names;
+  for (const auto& mat : model.materials)
+    for (const auto& f : mat.model->output_fields())
+      if (std::find(material_names.begin(), material_names.end(), f.name) == material_names.end()) {
+        material_names.push_back(f.name);
+        const std::string key = f.name;
+        fields.push_back({key, 1, f.doc + " (material output)", [key](const Model& m, std::vector<double>& out) {
+                            out.assign(m.point_count(), std::numeric_limits<double>::quiet_NaN());
+                            for (Size k = 0; k < m.materials.size(); ++k) {
+                              const auto names = m.materials[k].model->output_fields();
+                              for (std::size_t f = 0; f < names.size(); ++f) {
+                                if (names[f].name != key) continue;
+                                const auto& points = m.materials[k].points;
+                                std::vector<double> local(points.size());
+                                m.materials[k].model->evaluate_output(m.material_batch(k), f, local.data());
+                                for (Size p = 0; p < points.size(); ++p) out[points[p]] = local[p];
+                              }
+                            }
+                          }});
+      }
   for (const auto& [name, extra] : model.extra_fields) {
     const std::string key = name;
     fields.push_back({name, extra.components, extra.doc, [key](const Model& m, std::vector<double>& out) {
@@ -75,7 +109,8 @@ std::vector<PointField> available_point_fields(const Model& model) {
 
 std::vector<std::string> core_point_field_names() {
   return {"displacement", "velocity", "acceleration", "force_density", "stress",
-          "first_piola_stress", "deformation_gradient", "J", "material_id", "volume"};
+          "first_piola_stress", "deformation_gradient", "mean_stress", "deviatoric_stress",
+          "J", "material_id", "volume"};
 }
 
 }  // namespace periporo

@@ -35,8 +35,9 @@ class VtkSeries final : public Output {
     std::string all;
     for (const auto& f : core_point_field_names()) all += (all.empty() ? "" : " ") + f;
     s.string("fields", "Space-separated point fields to write; available: " + all +
-                           ", and fields added by modules.")
-        .default_value("displacement velocity stress deformation_gradient J material_id");
+                           ", the output fields of the materials (see each material), "
+                           "fields added by modules, and material_fields = all material fields.")
+        .default_value("displacement velocity stress deformation_gradient J material_id material_fields");
     return s;
   }
   static const char* summary() {
@@ -45,6 +46,7 @@ class VtkSeries final : public Output {
 
   void bind(const SetupContext& context) override {
     const auto fields = available_point_fields(context.model());
+    expand_material_fields(context.model());
     for (const auto& r : requested_) {
       bool found = false;
       for (const auto& f : fields)
@@ -72,6 +74,16 @@ class VtkSeries final : public Output {
   }
 
  private:
+  void expand_material_fields(const Model& m) {
+    auto it = std::find(requested_.begin(), requested_.end(), "material_fields");
+    if (it == requested_.end()) return;
+    requested_.erase(it);
+    for (const auto& mat : m.materials)
+      for (const auto& f : mat.model->output_fields())
+        if (std::find(requested_.begin(), requested_.end(), f.name) == requested_.end())
+          requested_.push_back(f.name);
+  }
+
   void write_grid(const Model& m, const std::filesystem::path& path) const {
     const Size n = m.point_count();
     vtkNew<vtkPoints> points;

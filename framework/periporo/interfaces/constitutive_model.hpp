@@ -57,6 +57,13 @@ class ConstitutiveModel {
     return false;
   }
 
+  // Scalar fields the model can report per point (plastic strains, flags, ...), for
+  // outputs. evaluate_output writes field `field` (an index into output_fields()) for
+  // every point of the batch.
+  virtual std::vector<StateVariable> output_fields() const { return {}; }
+  virtual void evaluate_output(const StressUpdate& /*batch*/, std::size_t /*field*/,
+                               double* /*values*/) const {}
+
   Size state_size() const {
     Size n = 0;
     for (const auto& v : state_layout()) n += static_cast<Size>(v.components);

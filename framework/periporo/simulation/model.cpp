@@ -123,14 +123,19 @@ double Model::kinetic_energy() const {
   });
 }
 
+StressUpdate Model::material_batch(Size material) const {
+  // The batch type carries writable pointers for update_stress; read-only users
+  // (outputs, energies) receive it through const member functions of the model.
+  auto& self = const_cast<Model&>(*this);
+  return batch_of(self, self.materials[material], 0, materials[material].points.size(), 0.0);
+}
+
 double Model::stored_energy() const {
   std::vector<double> energy(point_count(), 0.0);
-  for (const auto& mat : materials) {
+  for (Size k = 0; k < materials.size(); ++k) {
+    const auto& mat = materials[k];
     std::vector<double> local(mat.points.size());
-    auto& self = const_cast<Model&>(*this);
-    auto& binding = const_cast<MaterialBinding&>(mat);
-    if (!mat.model->stored_energy(batch_of(self, binding, 0, mat.points.size(), 0.0),
-                                  local.data()))
+    if (!mat.model->stored_energy(material_batch(k), local.data()))
       return std::numeric_limits<double>::quiet_NaN();
     for (Size k = 0; k < mat.points.size(); ++k) energy[mat.points[k]] = local[k];
   }

@@ -111,6 +111,8 @@ class Model {
   // Force that the supports exert on these points, sum of (rho a - L - b - d) V
   // (zero contribution from free components).
   Vec3 reaction_force(const std::vector<Index>& points) const;
+  // A batch covering all points of material `m` (read-only use: outputs, energy).
+  StressUpdate material_batch(Size material) const;
   // Support reaction per volume on one degree of freedom.
   double reaction_density(Size dof) const;
   Vec3 point_vector(const std::vector<double>& field, Index i) const;
