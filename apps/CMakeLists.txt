@@ -6,5 +6,5 @@ add_executable(periporo
 )
 target_include_directories(periporo PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(periporo PRIVATE periporo_core periporo_modules)
-add_dependencies(periporo periporo_elastic)
+add_dependencies(periporo periporo_elastic periporo_drucker_prager)
 periporo_target_options(periporo)

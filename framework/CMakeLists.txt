@@ -8,6 +8,7 @@ add_library(periporo_core SHARED
   periporo/base/time_function.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/version.cpp"
   periporo/constitutive/elastic_moduli.cpp
+  periporo/constitutive/material_point.cpp
   periporo/geometry/shape.cpp
   periporo/geometry/lattice.cpp
   periporo/discretization/bond_families.cpp

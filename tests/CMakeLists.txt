@@ -17,7 +17,7 @@ periporo_target_options(periporo_test_support)
 function(periporo_test_suite label)
   add_executable(test_${label} ${ARGN})
   target_link_libraries(test_${label} PRIVATE periporo_test_support periporo_modules)
-  add_dependencies(test_${label} periporo_elastic)
+  add_dependencies(test_${label} periporo_elastic periporo_drucker_prager)
   periporo_target_options(test_${label})
   catch_discover_tests(test_${label} TEST_PREFIX "${label}: " PROPERTIES LABELS ${label})
 endfunction()
@@ -34,7 +34,8 @@ periporo_test_suite(verification
   verification/test_affine_patch.cpp
   verification/test_quadratic_patch.cpp
   verification/test_rigid_rotation.cpp
-  verification/test_wave_speed.cpp)
+  verification/test_wave_speed.cpp
+  verification/test_drucker_prager.cpp)
 periporo_test_suite(regression
   regression/test_determinism.cpp
   regression/test_bad_input.cpp)

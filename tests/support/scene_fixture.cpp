@@ -22,18 +22,19 @@ std::string block_scene(int dimension, const std::map<std::string, std::string>&
       {"jitter", "0"}, {"influence", "constant"}, {"stabilization", "0"},
       {"material", "hencky_elastic"}, {"bulk", "1e6"}, {"shear", "6e5"}, {"density", "1000"},
       {"lower", dimension == 2 ? "0 0" : "0 0 0"}, {"upper", dimension == 2 ? "2 1" : "1 1 1"},
-      {"end_time", "0"}, {"time_step", "auto"}, {"neighbor_search", "cell_list"}};
+      {"end_time", "0"}, {"time_step", "auto"}, {"neighbor_search", "cell_list"},
+      {"material_extra", ""}, {"plugin", "elastic"}};
   for (const auto& [key, value] : values) v[key] = value;
   const std::string text =
       "<periporo dimension=\"" + std::to_string(dimension) + "\">\n"
-      "  <plugins><plugin name=\"elastic\"/></plugins>\n"
+      "  <plugins><plugin name=\"{plugin}\"/></plugins>\n"
       "  <discretization spacing=\"{spacing}\" horizon_ratio=\"{ratio}\" "
       "partial_volume=\"{partial_volume}\" jitter=\"{jitter}\"/>\n"
       "  <influence type=\"{influence}\"/>\n"
       "  <neighbor_search type=\"{neighbor_search}\"/>\n"
       "  <stabilization coefficient=\"{stabilization}\"/>\n"
       "  <materials><material name=\"m\" type=\"{material}\" density=\"{density}\" "
-      "bulk_modulus=\"{bulk}\" shear_modulus=\"{shear}\"/></materials>\n"
+      "bulk_modulus=\"{bulk}\" shear_modulus=\"{shear}\" {material_extra}/></materials>\n"
       "  <bodies><body material=\"m\"><box lower=\"{lower}\" upper=\"{upper}\"/></body></bodies>\n"
       "  <integrator type=\"explicit_newmark\" time_step=\"{time_step}\" end_time=\"{end_time}\"/>\n" +
       extra + "</periporo>\n";

@@ -38,10 +38,17 @@ inline Principal decompose_plane(const Mat3& b) {
 }
 }  // namespace detail
 
+// Eigen's closed-form 3x3 solver is fast but loses accuracy in the eigenvectors when two
+// eigenvalues nearly coincide (an axisymmetric state, slightly rotated): the
+// reconstruction error then reaches 1e-7 and, stored in b^e, it accumulates. The result
+// is checked and, if the reconstruction is off by more than a few ulps, recomputed with
+// the iterative (QL) solver, accurate to round-off.
 inline Principal decompose(const Mat3& b) {
   if (b(0, 2) == 0.0 && b(1, 2) == 0.0) return detail::decompose_plane(b);
   Eigen::SelfAdjointEigenSolver<Mat3> eig;
   eig.computeDirect(b);
+  const Mat3 rebuilt = eig.eigenvectors() * eig.eigenvalues().asDiagonal() * eig.eigenvectors().transpose();
+  if ((rebuilt - b).norm() > 1e-14 * b.norm()) eig.compute(b);
   Principal p;
   p.log_strain = 0.5 * eig.eigenvalues().array().log().matrix();
   p.axes = eig.eigenvectors();

@@ -1,0 +1,4 @@
+periporo_add_plugin(drucker_prager drucker_prager.cpp drucker_prager_parameters.cpp return_map.cpp plugin.cpp)
+target_include_directories(periporo_drucker_prager PRIVATE ${PROJECT_SOURCE_DIR})
+set_target_properties(periporo_drucker_prager PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PERIPORO_BUILD_PLUGIN_DIR})
+periporo_target_options(periporo_drucker_prager)

@@ -1,0 +1,36 @@
+// Finite-strain Drucker-Prager plasticity with cohesion softening (paper eqs. 6-8,
+// 16-22; numerics.md 3): F = Fe Fp, Hencky elasticity in principal logarithmic strains,
+// trial b^e = f b^e_n f^T with f = F_{n+1} F_n^-1, return map on the cone or apex,
+// b^e update on the trial axes, P = tau F^-T. Plane strain and 3D (the update is always
+// three-dimensional; in plane strain F33 = 1).
+#pragma once
+
+#include "materials/drucker_prager/drucker_prager_parameters.hpp"
+
+namespace periporo::drucker_prager {
+
+// Per-point state: b^e (6 components xx yy zz xy yz xz), zeta, plastic volumetric
+// strain ln J^p, yielded flag of the last step.
+enum StateSlot : Size { be_xx, be_yy, be_zz, be_xy, be_yz, be_xz, zeta, volumetric, yielded, state_slots };
+
+class DruckerPrager final : public ConstitutiveModel {
+ public:
+  explicit DruckerPrager(const periporo::Parameters& p);
+  static periporo::ParameterSchema schema() { return drucker_prager::schema(); }
+  static const char* summary();
+
+  ElasticModuli elastic_moduli() const override { return parameters_.elastic; }
+  std::vector<StateVariable> state_layout() const override;
+  void initialize_state(double* state, Size count) const override;
+  void update_stress(const StressUpdate& batch) const override;
+  bool stored_energy(const StressUpdate& batch, double* energy) const override;
+  std::vector<StateVariable> output_fields() const override;
+  void evaluate_output(const StressUpdate& batch, std::size_t field, double* values) const override;
+
+  const Parameters& parameters() const { return parameters_; }
+
+ private:
+  Parameters parameters_;
+};
+
+}  // namespace periporo::drucker_prager

@@ -1,0 +1,107 @@
+#include "materials/drucker_prager/drucker_prager_parameters.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "periporo/constitutive/elastic_moduli.hpp"
+
+namespace periporo::drucker_prager {
+
+double Parameters::residual_zeta() const {
+  return h < 0 ? (cr - c0) / h : std::numeric_limits<double>::infinity();
+}
+
+ConeCoefficients match_mohr_coulomb(const std::string& matching, double phi, double psi) {
+  const double sp = std::sin(phi), cp = std::cos(phi), ss = std::sin(psi);
+  if (matching == "outer_cone") return {6 * sp / (3 - sp), 6 * cp / (3 - sp), 6 * ss / (3 - ss)};
+  if (matching == "inner_cone") return {6 * sp / (3 + sp), 6 * cp / (3 + sp), 6 * ss / (3 + ss)};
+  const double a3 = 3 * ss / std::sqrt(3 + ss * ss);
+  if (matching == "plane_strain_associated") {
+    const double r = std::sqrt(3 + sp * sp);
+    return {3 * sp / r, 3 * cp / r, a3};
+  }
+  // plane_strain_non_associated: collapse in plane strain is exactly Mohr-Coulomb.
+  const double k = std::sqrt(3 + ss * ss) / (3 + sp * ss);
+  return {3 * sp * k, 3 * cp * k, a3};
+}
+
+periporo::ParameterSchema schema() {
+  periporo::ParameterSchema s = elastic_moduli_schema();
+  s.real("cohesion", "Pa", "Initial cohesion c0.").positive();
+  s.real("residual_cohesion", "Pa", "Residual cohesion c_r <= c0, reached by softening "
+                                    "(default: c0, no softening floor).")
+      .non_negative()
+      .optional();
+  s.real("softening_modulus", "Pa", "h in c = max(c_r, c0 + h zeta), zeta the accumulated "
+                                    "equivalent plastic shear strain; negative softens.")
+      .default_value("0");
+  s.real("friction_angle", "deg", "Friction angle phi (with dilation_angle and matching).")
+      .at_least(0)
+      .less_than(90)
+      .optional();
+  s.real("dilation_angle", "deg", "Dilation angle psi <= phi.").at_least(0).less_than(90).optional();
+  s.choice("matching", {"plane_strain_associated", "plane_strain_non_associated", "outer_cone", "inner_cone"},
+           "How the cone matches Mohr-Coulomb (numerics.md 3.7): exact plane-strain collapse for "
+           "associated or non-associated flow, or through the compressive (outer) or tensile "
+           "(inner) meridians.")
+      .optional();
+  s.real("a1", "", "Friction coefficient of F = q + a1 p - a2 c (instead of the angles).")
+      .non_negative()
+      .optional();
+  s.real("a2", "", "Cohesion coefficient of F.").positive().optional();
+  s.real("a3", "", "Dilatancy coefficient of G = q + a3 p (a3 = a1: associated).").optional();
+  return s;
+}
+
+namespace {
+void read_cone(const periporo::Parameters& p, Parameters& out) {
+  const bool direct = p.has("a1") || p.has("a2") || p.has("a3");
+  const bool angles = p.has("friction_angle") || p.has("dilation_angle") || p.has("matching");
+  if (direct && angles)
+    p.fail(p.has("a1") ? "a1" : (p.has("a2") ? "a2" : "a3"),
+           "give either a1, a2, a3 or friction_angle, dilation_angle and matching, not both");
+  if (direct) {
+    for (const char* name : {"a1", "a2", "a3"})
+      if (!p.has(name)) p.fail(name, "missing (a1, a2 and a3 go together)");
+    out.a1 = p.real("a1");
+    out.a2 = p.real("a2");
+    out.a3 = p.real("a3");
+    return;
+  }
+  for (const char* name : {"friction_angle", "dilation_angle", "matching"})
+    if (!p.has(name))
+      p.fail(name, "missing: give friction_angle, dilation_angle and matching (or a1, a2, a3)");
+  const double phi = p.real("friction_angle"), psi = p.real("dilation_angle");
+  if (psi > phi) p.fail("dilation_angle", "must not exceed friction_angle");
+  const double rad = std::numbers::pi / 180.0;
+  const ConeCoefficients c = match_mohr_coulomb(p.string("matching"), phi * rad, psi * rad);
+  out.a1 = c.a1;
+  out.a2 = c.a2;
+  out.a3 = c.a3;
+}
+}  // namespace
+
+Parameters parameters_from(const periporo::Parameters& p) {
+  Parameters out;
+  out.elastic = elastic_moduli_from(p);
+  read_cone(p, out);
+  out.c0 = p.real("cohesion");
+  out.cr = p.has("residual_cohesion") ? p.real("residual_cohesion") : out.c0;
+  out.h = p.real("softening_modulus");
+  if (out.cr > out.c0) p.fail("residual_cohesion", "must not exceed cohesion (c_r <= c0)");
+  // The local return-map problem has a unique solution only if the consistency
+  // equation is monotone: 3G + K a1 a3 + a2 h > 0 (numerics.md 3.4, 10.5).
+  const double denominator = 3 * out.elastic.shear + out.elastic.bulk * out.a1 * out.a3 +
+                             out.a2 * std::min(out.h, 0.0);
+  if (!(denominator > 0)) {
+    std::ostringstream msg;
+    msg << "3G + K a1 a3 + a2 h = " << denominator
+        << " <= 0: softening this steep has no unique return-map solution; reduce |h| (or a3 < 0)";
+    p.fail(out.h < 0 ? "softening_modulus" : "a3", msg.str());
+  }
+  return out;
+}
+
+}  // namespace periporo::drucker_prager

@@ -1,0 +1,38 @@
+// Parameters of the Drucker-Prager model (numerics.md 3.3, 3.7): the yield function
+// F = q + a1 p - a2 c(zeta), the plastic potential G = q + a3 p, and linear cohesion
+// softening c = max(c_r, c0 + h zeta) with zeta the accumulated plastic multiplier
+// (= equivalent plastic shear strain on the cone, variant A). Tension positive: the cone
+// opens toward compression.
+#pragma once
+
+#include "periporo/base/parameters.hpp"
+#include "periporo/interfaces/constitutive_model.hpp"
+
+namespace periporo::drucker_prager {
+
+struct Parameters {
+  ElasticModuli elastic;
+  double a1 = 0, a2 = 0, a3 = 0;
+  double c0 = 0;  // initial cohesion
+  double cr = 0;  // residual cohesion (softening floor; used when h < 0)
+  double h = 0;   // softening (< 0) or hardening (> 0) modulus
+
+  // Cohesion after accumulated plastic multiplier zeta.
+  double cohesion(double zeta) const {
+    const double c = c0 + h * zeta;
+    return h < 0 && c < cr ? cr : c;
+  }
+  // zeta at which the residual cohesion is reached (infinite without softening).
+  double residual_zeta() const;
+};
+
+// a1, a2, a3 of a Mohr-Coulomb matching (angles in radians).
+struct ConeCoefficients {
+  double a1, a2, a3;
+};
+ConeCoefficients match_mohr_coulomb(const std::string& matching, double friction, double dilation);
+
+periporo::ParameterSchema schema();
+Parameters parameters_from(const periporo::Parameters& p);
+
+}  // namespace periporo::drucker_prager

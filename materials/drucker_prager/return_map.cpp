@@ -1,0 +1,89 @@
+#include "materials/drucker_prager/return_map.hpp"
+
+#include <cmath>
+
+#include "periporo/constitutive/hencky.hpp"
+
+namespace periporo::drucker_prager {
+
+namespace {
+
+struct Trial {
+  Vec3 tau;
+  double p, q;
+  Vec3 s;
+};
+
+Trial trial_state(const Vec3& eps, const ElasticModuli& e) {
+  Trial t;
+  t.tau = hencky::principal_kirchhoff(eps, e);
+  t.p = t.tau.mean();
+  t.s = t.tau - Vec3::Constant(t.p);
+  t.q = std::sqrt(1.5) * t.s.norm();
+  return t;
+}
+
+// Plastic multiplier of the return to the cone with the deviatoric direction frozen at
+// the trial value; the consistency equation is piecewise linear in the multiplier.
+double cone_multiplier(const Trial& t, double zeta, const Parameters& p) {
+  const double K = p.elastic.bulk, mu = p.elastic.shear;
+  const double c = p.cohesion(zeta);
+  const bool on_floor = p.h < 0 && c <= p.cr;
+  const double f = t.q + p.a1 * t.p - p.a2 * c;
+  const double dg = f / (3 * mu + K * p.a1 * p.a3 + (on_floor ? 0.0 : p.a2 * p.h));
+  if (p.h < 0 && !on_floor && zeta + dg > p.residual_zeta())  // the floor is crossed in this step
+    return (t.q + p.a1 * t.p - p.a2 * p.cr) / (3 * mu + K * p.a1 * p.a3);
+  return dg;
+}
+
+ReturnResult cone_return(const Vec3& eps, const Trial& t, double dg, const Parameters& p) {
+  const Vec3 direction = t.s / t.s.norm();
+  ReturnResult r;
+  r.kind = Return::cone;
+  r.plastic_multiplier = dg;
+  r.plastic_volumetric = p.a3 * dg;
+  r.elastic_log_strain = eps - dg * (std::sqrt(1.5) * direction + Vec3::Constant(p.a3 / 3));
+  const double p_new = t.p - p.elastic.bulk * p.a3 * dg;
+  const double q_new = t.q - 3 * p.elastic.shear * dg;
+  r.kirchhoff = Vec3::Constant(p_new) + (q_new / t.q) * t.s;
+  return r;
+}
+
+// Apex (variant A): the whole trial deviator becomes plastic, zeta grows by q_tr/(3 mu),
+// and the mean stress sits at the apex of the softened cone, p = a2 c / a1.
+ReturnResult apex_return(const Trial& t, double zeta, const Parameters& p) {
+  ReturnResult r;
+  r.kind = Return::apex;
+  r.plastic_multiplier = t.q / (3 * p.elastic.shear);
+  // With a1 = 0 the cone is a cylinder: its "apex" is the axis, at the trial pressure
+  // (reached only when the cohesion has softened to zero).
+  const double p_new = p.a1 > 0 ? p.a2 * p.cohesion(zeta + r.plastic_multiplier) / p.a1 : t.p;
+  r.plastic_volumetric = (t.p - p_new) / p.elastic.bulk;
+  r.elastic_log_strain = Vec3::Constant(p_new / (3 * p.elastic.bulk));
+  r.kirchhoff = Vec3::Constant(p_new);
+  return r;
+}
+
+}  // namespace
+
+ReturnResult return_map(const Vec3& eps, double zeta, const Parameters& p) {
+  const Trial t = trial_state(eps, p.elastic);
+  const double c = p.cohesion(zeta);
+  const double f = t.q + p.a1 * t.p - p.a2 * c;
+  // A relative tolerance keeps round-off (say, of a rotated state already on the cone)
+  // from producing spurious plastic flow.
+  const double tolerance = 1e-10 * (t.q + std::abs(p.a1 * t.p) + p.a2 * c);
+  if (f <= tolerance) {
+    ReturnResult r;
+    r.elastic_log_strain = eps;
+    r.kirchhoff = t.tau;
+    return r;
+  }
+  if (t.q > 0) {
+    const double dg = cone_multiplier(t, zeta, p);
+    if (t.q - 3 * p.elastic.shear * dg >= 0) return cone_return(eps, t, dg, p);
+  }
+  return apex_return(t, zeta, p);
+}
+
+}  // namespace periporo::drucker_prager

@@ -1,0 +1,217 @@
+// Drucker-Prager at a single material point against closed-form solutions
+// (numerics.md 7.5 b, 3.7, 3.8) and invariances.
+#include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+
+#include "material_fixture.hpp"
+#include "periporo/constitutive/material_point.hpp"
+
+using namespace periporo;
+
+namespace {
+
+constexpr double deg = std::numbers::pi / 180.0;
+constexpr double p0 = 1e5;  // confining pressure (Pa)
+
+std::map<std::string, std::string> paper_soil(const std::string& matching, double phi = 35, double psi = 15) {
+  return {{"bulk_modulus", "3.8e6"}, {"shear_modulus", "2.2e6"}, {"cohesion", "2e4"},
+          {"residual_cohesion", "8e3"}, {"softening_modulus", "-2e4"},
+          {"friction_angle", std::to_string(phi)}, {"dilation_angle", std::to_string(psi)},
+          {"matching", matching}};
+}
+
+std::unique_ptr<ConstitutiveModel> dp(std::map<std::string, std::string> attributes) {
+  return testing::make_material("drucker_prager", "drucker_prager", std::move(attributes));
+}
+
+// Named state slots of the drucker_prager plugin (its documented state layout).
+double zeta_of(const MaterialPoint& mp) { return mp.state()[6]; }
+double volumetric_of(const MaterialPoint& mp) { return mp.state()[7]; }
+Mat3 be_of(const MaterialPoint& mp) {
+  const auto& s = mp.state();
+  Mat3 b;
+  b << s[0], s[3], s[5], s[3], s[1], s[4], s[5], s[4], s[2];
+  return b;
+}
+
+double mean(const Mat3& t) { return t.trace() / 3; }
+double von_mises(const Mat3& t) { return std::sqrt(1.5) * (t - mean(t) * Mat3::Identity()).norm(); }
+
+// Isotropic consolidation to tau = -p0 on the free axes (the others stay at zero strain).
+void consolidate(MaterialPoint& mp, std::array<bool, 3> free, int steps = 20) {
+  for (int n = 1; n <= steps; ++n) {
+    Vec3 target = Vec3::Zero();
+    for (int k = 0; k < 3; ++k)
+      if (free[k]) target[k] = -p0 * n / steps;
+    mp.mixed_step(free, target);
+  }
+}
+
+// a1, a2, a3 of the outer cone (numerics.md 3.7), computed here independently.
+struct Cone {
+  double a1, a2, a3;
+};
+Cone outer(double phi, double psi) {
+  return {6 * std::sin(phi) / (3 - std::sin(phi)), 6 * std::cos(phi) / (3 - std::sin(phi)),
+          6 * std::sin(psi) / (3 - std::sin(psi))};
+}
+double cohesion(double zeta, double h = -2e4) { return std::max(8e3, 2e4 + h * zeta); }
+
+}  // namespace
+
+TEST_CASE("drained triaxial compression follows the closed-form peak and softening curve") {
+  // Steeper softening than the paper's, so that the residual plateau (zeta_r = 0.12) is
+  // reached within the path.
+  const double h = -1e5;
+  auto attributes = paper_soil("outer_cone");
+  attributes["softening_modulus"] = "-1e5";
+  auto model = dp(attributes);
+  MaterialPoint mp(*model);
+  consolidate(mp, {true, true, true});
+  const Cone c = outer(35 * deg, 15 * deg);
+  const int steps = 4000;
+  double worst = 0, worst_dilatancy = 0;
+  int plastic_steps = 0, residual_steps = 0;
+  Vec3 previous_strain = Vec3::Zero();
+  for (int n = 1; n <= steps; ++n) {
+    const double axial = -0.3 * n / steps;  // log strain, compression negative
+    mp.mixed_step({false, true, true}, Vec3(axial, -p0, -p0));
+    const Mat3 tau = mp.kirchhoff_stress();
+    const double zeta = zeta_of(mp);
+    const Vec3 strain(std::log(mp.deformation_gradient()(0, 0)), std::log(mp.deformation_gradient()(1, 1)),
+                      std::log(mp.deformation_gradient()(2, 2)));
+    if (mp.outputs()[4] == 1.0) {  // yielded in this step
+      ++plastic_steps;
+      // q_f = (a2 c(zeta) + a1 p0) / (1 - a1/3)
+      const double q_expected = (c.a2 * cohesion(zeta, h) + c.a1 * p0) / (1 - c.a1 / 3);
+      worst = std::max(worst, std::abs(von_mises(tau) - q_expected) / q_expected);
+      if (cohesion(zeta - 1e-3, h) == 8e3) {  // perfectly plastic plateau
+        ++residual_steps;
+        const Vec3 d = strain - previous_strain;
+        const double dv = d.sum(), ds = 2.0 / 3.0 * std::abs(d[0] - d[1]);
+        worst_dilatancy = std::max(worst_dilatancy, std::abs(dv / ds - c.a3));
+      }
+    }
+    previous_strain = strain;
+  }
+  INFO("plastic steps " << plastic_steps << ", on the residual plateau " << residual_steps);
+  CHECK(plastic_steps > 1000);
+  CHECK(residual_steps > 100);
+  CHECK(worst < 1e-8);
+  CHECK(worst_dilatancy < 1e-8);
+  // On the cone, every plastic increment has dilatancy a3: ln J^p = a3 zeta.
+  CHECK(volumetric_of(mp) == Approx(c.a3 * zeta_of(mp)).epsilon(1e-12));
+}
+
+TEST_CASE("plane-strain biaxial limit state satisfies Mohr-Coulomb for both plane-strain matchings") {
+  struct Case {
+    const char* matching;
+    double phi, psi;
+  };
+  for (const Case& k : {Case{"plane_strain_non_associated", 30, 10}, Case{"plane_strain_non_associated", 35, 0},
+                        Case{"plane_strain_associated", 30, 30}}) {
+    auto attributes = paper_soil(k.matching, k.phi, k.psi);
+    attributes["softening_modulus"] = "0";  // perfectly plastic: a true limit state
+    auto model = dp(attributes);
+    MaterialPoint mp(*model);
+    consolidate(mp, {true, true, false});
+    Vec3 previous = Vec3::Zero();
+    double ratio = 0;
+    // The plane-strain limit state is approached asymptotically (the out-of-plane
+    // stress keeps adjusting until the out-of-plane plastic strain rate vanishes):
+    // drive to a log strain of -1.5.
+    for (int n = 1; n <= 3000; ++n) {
+      mp.mixed_step({false, true, false}, Vec3(-1.5 * n / 3000, -p0, 0.0));
+      const Vec3 e(std::log(mp.deformation_gradient()(0, 0)), std::log(mp.deformation_gradient()(1, 1)), 0.0);
+      ratio = (e - previous).sum() / std::abs((e - previous)[0] - (e - previous)[1]);
+      previous = e;
+    }
+    const Mat3 tau = mp.kirchhoff_stress();
+    const double s1 = std::max(tau(0, 0), tau(1, 1)), s3 = std::min(tau(0, 0), tau(1, 1));
+    const double t = 0.5 * (s1 - s3), sm = 0.5 * (s1 + s3);
+    const double mc = t + sm * std::sin(k.phi * deg) - 2e4 * std::cos(k.phi * deg);
+    INFO(k.matching << " phi " << k.phi << " psi " << k.psi << ": MC residual " << mc << " Pa, dilatancy "
+                    << ratio);
+    CHECK(std::abs(mc) < 1e-8 * 2e4);
+    // Mohr-Coulomb dilatancy in plane strain: d eps_v / |d eps_1 - d eps_3| = sin psi.
+    CHECK(ratio == Approx(std::sin(k.psi * deg)).margin(1e-8));
+  }
+}
+
+TEST_CASE("apex return: isotropic extension ends at the apex of the softened cone") {
+  auto model = dp(paper_soil("outer_cone"));
+  MaterialPoint mp(*model);
+  const Cone c = outer(35 * deg, 15 * deg);
+  bool apex_seen = false;
+  for (int n = 1; n <= 50; ++n) {
+    // Extension with a small deviatoric part, so the apex is reached from a trial with q > 0.
+    const double e = 0.002 * n;
+    mp.step(Mat3(Vec3(std::exp(1.2 * e), std::exp(e), std::exp(e)).asDiagonal()));
+    const Mat3 tau = mp.kirchhoff_stress();
+    if (von_mises(tau) < 1e-9 * p0 && mp.outputs()[4] == 1.0) {
+      apex_seen = true;
+      CHECK(mean(tau) == Approx(c.a2 * cohesion(zeta_of(mp)) / c.a1).epsilon(1e-10));
+    }
+  }
+  CHECK(apex_seen);
+  // ln J^p = ln J - sum of principal elastic log strains = ln J - ln(det b^e)/2.
+  const double lnJ = std::log(mp.deformation_gradient().determinant());
+  CHECK(volumetric_of(mp) == Approx(lnJ - 0.5 * std::log(be_of(mp).determinant())).epsilon(1e-10));
+}
+
+TEST_CASE("the residual-cohesion switch inside one step lands on the residual cone") {
+  const Cone c = outer(35 * deg, 15 * deg);
+  const double h = -2e5, zeta_r = (8e3 - 2e4) / h;  // 0.06
+  for (double axial : {-0.002, -0.1}) {  // small step: softening branch; large: crosses the floor
+    auto attributes = paper_soil("outer_cone");
+    attributes["softening_modulus"] = "-2e5";
+    auto model = dp(attributes);
+    MaterialPoint mp(*model);
+    consolidate(mp, {true, true, true});
+    // Bring the point to first yield, then one big step.
+    for (int n = 1; n <= 2000 && mp.outputs()[4] == 0.0; ++n)
+      mp.mixed_step({false, true, true}, Vec3(-0.0001 * n, -p0, -p0));
+    REQUIRE(mp.outputs()[4] == 1.0);
+    const double axial0 = std::log(mp.deformation_gradient()(0, 0));
+    mp.mixed_step({false, true, true}, Vec3(axial0 + axial, -p0, -p0));
+    const Mat3 tau = mp.kirchhoff_stress();
+    const double zeta = zeta_of(mp);
+    const double f = von_mises(tau) + c.a1 * mean(tau) - c.a2 * cohesion(zeta, h);
+    INFO("axial step " << axial << ": zeta " << zeta << ", residual zeta " << zeta_r);
+    CHECK(std::abs(f) < 1e-8 * c.a2 * 2e4);
+    if (axial < -0.01) {
+      CHECK(zeta > zeta_r);  // crossed the floor within the step: on the residual cone
+      CHECK(mp.outputs()[3] == 8e3);
+    } else {
+      CHECK(zeta < zeta_r);
+    }
+  }
+}
+
+TEST_CASE("rigid rotation of a prestressed and of a yielded state rotates the stress exactly") {
+  for (bool yielded : {false, true}) {
+    auto model = dp(paper_soil("outer_cone"));
+    MaterialPoint mp(*model);
+    consolidate(mp, {true, true, true});
+    const int load = yielded ? 600 : 20;
+    for (int n = 1; n <= load; ++n) mp.mixed_step({false, true, true}, Vec3(-0.0002 * n, -p0, -p0));
+    REQUIRE((mp.outputs()[4] == 1.0) == yielded);
+    const Mat3 tau0 = mp.kirchhoff_stress(), F0 = mp.deformation_gradient();
+    const double zeta0 = zeta_of(mp), volumetric0 = volumetric_of(mp);
+    double worst = 0;
+    for (int n = 1; n <= 100; ++n) {
+      const Mat3 R(Eigen::AngleAxisd(0.5 * std::numbers::pi * n / 100, Vec3(1, 2, 3).normalized()));
+      mp.step(R * F0);
+      worst = std::max(worst, (mp.kirchhoff_stress() - R * tau0 * R.transpose()).norm() / tau0.norm());
+    }
+    INFO((yielded ? "yielded" : "prestressed") << " state, worst relative error " << worst);
+    CHECK(worst < 1e-10);
+    CHECK(zeta_of(mp) == zeta0);  // no spurious plastic flow
+    CHECK(volumetric_of(mp) == volumetric0);
+    const double lnJ = std::log(mp.deformation_gradient().determinant());
+    CHECK(volumetric_of(mp) == Approx(lnJ - 0.5 * std::log(be_of(mp).determinant())).margin(1e-12));
+  }
+}
