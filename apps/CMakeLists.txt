@@ -2,6 +2,7 @@ add_executable(periporo
   periporo/main.cpp
   periporo/run_command.cpp
   periporo/list_command.cpp
+  periporo/drive_command.cpp
   periporo/progress_line.cpp
 )
 target_include_directories(periporo PRIVATE ${PROJECT_SOURCE_DIR})

@@ -9,6 +9,7 @@ add_library(periporo_core SHARED
   "${CMAKE_CURRENT_BINARY_DIR}/version.cpp"
   periporo/constitutive/elastic_moduli.cpp
   periporo/constitutive/material_point.cpp
+  periporo/constitutive/loading_path.cpp
   periporo/geometry/shape.cpp
   periporo/geometry/lattice.cpp
   periporo/discretization/bond_families.cpp
@@ -21,7 +22,9 @@ add_library(periporo_core SHARED
   periporo/simulation/simulation.cpp
   periporo/scene/xml_document.cpp
   periporo/scene/scene_schema.cpp
+  periporo/scene/element_reader.cpp
   periporo/scene/scene_builder.cpp
+  periporo/scene/material_point_file.cpp
   periporo/plugin/plugin_loader.cpp
 )
 add_library(periporo::core ALIAS periporo_core)

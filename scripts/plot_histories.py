@@ -1,12 +1,13 @@
 #!/usr/bin/python3
 """Plots the CSV histories of a periporo run folder as PNG files beside them.
 
-usage: plot_histories.py RUN_FOLDER
+usage: plot_histories.py RUN_FOLDER | PATH.csv
 
 - every *_history.csv (region_history output): reaction force against mean displacement,
   one panel per component (the loading curve);
 - energy.csv (energy_history output): kinetic, stored and external work against time,
-  and the balance kinetic + stored - external work.
+  and the balance kinetic + stored - external work;
+- a *_path.csv of `periporo drive`: q and the volumetric strain against the axial strain.
 """
 import csv
 import pathlib
@@ -60,10 +61,35 @@ def plot_energy(path):
     return out
 
 
+def plot_path(path):
+    data = read(path)
+    axial = [-e for e in data["log_strain_xx"]]
+    volumetric = [a + b + c for a, b, c in zip(data["log_strain_xx"], data["log_strain_yy"],
+                                               data["log_strain_zz"])]
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(6, 7), sharex=True)
+    top.plot(axial, [q / 1e3 for q in data["q"]])
+    top.set_ylabel("q (kPa)")
+    bottom.plot(axial, volumetric)
+    bottom.set_ylabel("volumetric log strain (dilation > 0)")
+    bottom.set_xlabel("axial log strain (compression > 0)")
+    for a in (top, bottom):
+        a.grid(True, alpha=0.3)
+    fig.suptitle(path.stem)
+    fig.tight_layout()
+    out = path.with_suffix(".png")
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
-    folder = pathlib.Path(sys.argv[1])
+    target = pathlib.Path(sys.argv[1])
+    if target.suffix == ".csv":
+        print("wrote", plot_path(target))
+        return
+    folder = target
     made = [plot_region(p) for p in sorted(folder.glob("*_history.csv"))]
     if (folder / "energy.csv").exists():
         made.append(plot_energy(folder / "energy.csv"))

@@ -35,7 +35,8 @@ periporo_test_suite(verification
   verification/test_quadratic_patch.cpp
   verification/test_rigid_rotation.cpp
   verification/test_wave_speed.cpp
-  verification/test_drucker_prager.cpp)
+  verification/test_drucker_prager.cpp
+  verification/test_affine_plasticity.cpp)
 periporo_test_suite(regression
   regression/test_determinism.cpp
   regression/test_bad_input.cpp)

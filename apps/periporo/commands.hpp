@@ -19,5 +19,6 @@ struct RunOptions {
 int run_command(const RunOptions& options);
 int check_command(const RunOptions& options);
 int list_command(bool markdown);
+int drive_command(const RunOptions& options);  // scene = material-point file, -o = CSV file
 
 }  // namespace periporo::app

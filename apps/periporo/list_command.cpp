@@ -6,6 +6,7 @@
 #include "apps/periporo/commands.hpp"
 #include "periporo/base/registry.hpp"
 #include "periporo/plugin/plugin_loader.hpp"
+#include "periporo/scene/material_point_file.hpp"
 #include "periporo/scene/scene_builder.hpp"
 
 namespace periporo::app {
@@ -93,6 +94,10 @@ int list_command(bool markdown) {
     out << "### `" << d.path << "`\n\n" << d.summary << "\n\n";
     markdown_table(out, d.schema);
   }
+  out << "### `material_point/loading` (for `periporo drive`)\n\nThe loading path of a "
+         "material-point file: `<material_point>` holds `<plugins>`, one `<material>` and "
+         "one `<loading>`.\n\n";
+  markdown_table(out, loading_schema());
   markdown_family(out, registry.influence, "influence");
   markdown_family(out, registry.neighbor_search, "neighbor_search");
   markdown_family(out, registry.material, "materials/material");

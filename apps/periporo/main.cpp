@@ -13,11 +13,13 @@ const char* kUsage =
     "[--overwrite]\n"
     "       periporo check SCENE [--set PATH.ATTR=VALUE]...\n"
     "       periporo list [--markdown]\n"
+    "       periporo drive POINT_FILE [-o CSV] [--set PATH.ATTR=VALUE]... [--overwrite]\n"
     "       periporo --version | --help\n"
     "\n"
     "  run      validate SCENE, then run it, writing results to DIR (default ./<scene>_results)\n"
     "  check    validate SCENE (schemas, plugins, geometry, regions) without running\n"
     "  list     every registered component with its parameters (--markdown: the XML reference)\n"
+    "  drive    run one material point along a loading path (<material_point> file), write CSV\n"
     "\n"
     "  -o DIR         output folder; it must not already hold files (see --overwrite)\n"
     "  --threads N    worker threads (default: all cores); results do not depend on N\n"
@@ -57,7 +59,8 @@ int main(int argc, char** argv) {
     }
     return periporo::app::list_command(markdown);
   }
-  if (command != "run" && command != "check") return usage_error("unknown command '" + command + "'");
+  if (command != "run" && command != "check" && command != "drive")
+    return usage_error("unknown command '" + command + "'");
 
   RunOptions options;
   for (int k = 2; k < argc; ++k) {
@@ -85,6 +88,10 @@ int main(int argc, char** argv) {
     }
   }
   if (options.scene.empty()) return usage_error(command + " needs a SCENE file");
+  if (command == "drive") {
+    if (options.threads) return usage_error("drive takes no --threads");
+    return periporo::app::drive_command(options);
+  }
   if (command == "check") {
     if (options.threads || !options.output_directory.empty() || options.overwrite)
       return usage_error("check takes only SCENE and --set");

@@ -113,3 +113,36 @@ TEST_CASE("overrides change the scene") {
   CHECK(scene.simulation->model.materials.front().density == 2500);
   CHECK(scene.simulation->time_step == 1e-5);
 }
+
+namespace {
+std::string dp_error(const std::string& attributes) {
+  return error_of(testing::block_scene(2, {{"plugin", "drucker_prager"}, {"material", "drucker_prager"},
+                                           {"material_extra", attributes}}));
+}
+const std::string dp_ok =
+    "cohesion=\"2e4\" residual_cohesion=\"8e3\" softening_modulus=\"-2e4\" friction_angle=\"35\" "
+    "dilation_angle=\"15\" matching=\"plane_strain_non_associated\"";
+}  // namespace
+
+TEST_CASE("Drucker-Prager: valid parameters are accepted") { CHECK(dp_error(dp_ok) == "(no error)"); }
+
+TEST_CASE("Drucker-Prager: each bad parameter is refused at the material element") {
+  const auto with = [](const std::string& from, const std::string& to) { return dp_error(replaced(dp_ok, from, to)); };
+  CHECK_THAT(error_of(testing::block_scene(2, {{"plugin", "drucker_prager"}, {"material", "drucker_prager"},
+                                               {"shear", "0"}, {"material_extra", dp_ok}})),
+             Contains("test.xml:7: <material>") && Contains("'shear_modulus' = 0 is out of range"));
+  CHECK_THAT(with("residual_cohesion=\"8e3\"", "residual_cohesion=\"3e4\""),
+             Contains("test.xml:7: <material>") && Contains("residual_cohesion") && Contains("must not exceed cohesion"));
+  CHECK_THAT(with("friction_angle=\"35\"", "friction_angle=\"90\""),
+             Contains("'friction_angle' = 90 is out of range: expected [0, 90)"));
+  CHECK_THAT(with("friction_angle=\"35\"", "friction_angle=\"-5\""), Contains("'friction_angle' = -5 is out of range"));
+  CHECK_THAT(with("dilation_angle=\"15\"", "dilation_angle=\"40\""),
+             Contains("dilation_angle") && Contains("must not exceed friction_angle"));
+  CHECK_THAT(with("softening_modulus=\"-2e4\"", "softening_modulus=\"-5e6\""),
+             Contains("softening_modulus") && Contains("3G + K a1 a3 + a2 h") && Contains("<= 0"));
+  CHECK_THAT(with("matching=\"plane_strain_non_associated\"", "matching=\"plane_strain\""),
+             Contains("'matching' = \"plane_strain\" is not one of: plane_strain_associated, "
+                      "plane_strain_non_associated, outer_cone, inner_cone"));
+  CHECK_THAT(with("matching=\"plane_strain_non_associated\"", ""), Contains("'matching': missing"));
+  CHECK_THAT(dp_error(dp_ok + " a1=\"0.5\""), Contains("give either a1, a2, a3 or friction_angle"));
+}

@@ -11,6 +11,7 @@
 #include "periporo/interfaces/neighbor_search.hpp"
 #include "periporo/mechanics/stable_time_step.hpp"
 #include "periporo/plugin/plugin_loader.hpp"
+#include "periporo/scene/element_reader.hpp"
 #include "periporo/scene/scene_schema.hpp"
 #include "periporo/scene/xml_document.hpp"
 #include "periporo/simulation/setup_context.hpp"
@@ -21,11 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string join(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
+std::string join(const std::vector<std::string>& names) { return join_names(names); }
 
 Vec3 to_point(const std::vector<double>& v) {
   Vec3 p = Vec3::Zero();
@@ -34,13 +31,14 @@ Vec3 to_point(const std::vector<double>& v) {
 }
 
 // Reads one scene; each read_* step validates its elements as it goes.
-class SceneReader {
+class SceneReader : private ElementReader {
  public:
   SceneReader(XmlDocument& doc, Registry& registry, PluginLoader& plugins, fs::path base)
-      : doc_(doc), registry_(registry), plugins_(plugins), base_(std::move(base)) {}
+      : ElementReader(doc), registry_(registry), plugins_(plugins), base_(std::move(base)) {}
 
   Scene read() {
     read_root();
+    set_dimension(dimension_);
     read_plugins();
     auto sim = std::make_unique<Simulation>();
     Model& m = sim->model;
@@ -65,55 +63,6 @@ class SceneReader {
   }
 
  private:
-  // -- element helpers --
-  SourceLocation where(const pugi::xml_node& n) const { return doc_.where(n); }
-
-  Parameters params(const pugi::xml_node& n, const ParameterSchema& schema,
-                    const std::vector<std::string>& ignored = {}) const {
-    return validate_parameters(schema, XmlDocument::attributes(n), where(n), dimension_, ignored);
-  }
-
-  // Checks that the children of `parent` are among `allowed`.
-  void expect_children(const pugi::xml_node& parent, const std::vector<std::string>& allowed) const {
-    for (const auto& child : parent.children()) {
-      if (child.type() != pugi::node_element) continue;
-      const std::string name = child.name();
-      if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) continue;
-      const std::string hint = closest_name(name, allowed);
-      throw InputError(where(child), "unknown element <" + name + "> inside <" + parent.name() + ">" +
-                                         (hint.empty() ? "" : " (did you mean <" + hint + ">?)") +
-                                         "; expected: " + (allowed.empty() ? "(none)" : join(allowed)));
-    }
-  }
-
-  pugi::xml_node required_child(const char* name) const {
-    pugi::xml_node n = doc_.root().child(name);
-    if (!n)
-      throw InputError(where(doc_.root()), std::string("missing required element <") + name + ">");
-    return n;
-  }
-
-  template <class Base>
-  std::unique_ptr<Base> create(const Factory<Base>& factory, const pugi::xml_node& n,
-                               Parameters* out = nullptr) const {
-    const std::string type = n.attribute("type").value();
-    if (type.empty())
-      throw InputError(where(n), "missing attribute 'type'; known " + factory.kind() +
-                                     " types: " + join(factory.names()));
-    const auto& entry = factory.find(type, where(n));
-    Parameters p = params(n, entry.schema, {"type"});
-    auto object = entry.create(p);
-    if (out) *out = std::move(p);
-    return object;
-  }
-
-  // The component used when the scene omits its element, with its schema's defaults.
-  template <class Base>
-  std::unique_ptr<Base> create_default(const Factory<Base>& factory, const std::string& type) const {
-    const auto& entry = factory.find(type, where(doc_.root()));
-    return entry.create(validate_parameters(entry.schema, {}, where(doc_.root()), dimension_));
-  }
-
   // -- sections --
   void read_root() {
     const auto root = doc_.root();
@@ -128,21 +77,7 @@ class SceneReader {
     title_ = p.has("title") ? p.string("title") : "";
   }
 
-  void read_plugins() {
-    const auto section = doc_.root().child("plugins");
-    if (!section) return;
-    expect_children(section, {"plugin"});
-    const Parameters sp = params(section, scene_schema::plugins());
-    if (sp.has("path")) {
-      std::stringstream dirs(sp.string("path"));
-      std::vector<fs::path> list;
-      for (std::string d; std::getline(dirs, d, ':');)
-        if (!d.empty()) list.push_back(fs::path(d).is_absolute() ? fs::path(d) : base_ / d);
-      for (auto it = list.rbegin(); it != list.rend(); ++it) plugins_.prepend_directory(*it);
-    }
-    for (const auto& n : section.children("plugin"))
-      plugins_.load(params(n, scene_schema::plugin()).string("name"), registry_, where(n));
-  }
+  void read_plugins() { load_plugins(doc_.root().child("plugins"), plugins_, registry_, base_); }
 
   void read_discretization(Model& m) {
     const auto n = required_child("discretization");
@@ -385,11 +320,9 @@ class SceneReader {
     }
   }
 
-  XmlDocument& doc_;
   Registry& registry_;
   PluginLoader& plugins_;
   fs::path base_;
-  int dimension_ = 2;
   std::string title_;
   LatticeSpec lattice_;
   PartialVolume partial_volume_ = PartialVolume::linear;
