@@ -32,6 +32,7 @@ set_target_properties(periporo_core PROPERTIES OUTPUT_NAME periporo EXPORT_NAME 
 target_include_directories(periporo_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(periporo_core PUBLIC cxx_std_20)
 target_link_libraries(periporo_core PUBLIC Eigen3::Eigen TBB::tbb PRIVATE pugixml::pugixml ${CMAKE_DL_LIBS})
 target_compile_definitions(periporo_core PRIVATE
   PERIPORO_BUILD_PLUGIN_DIR="${PERIPORO_BUILD_PLUGIN_DIR}"

@@ -24,3 +24,8 @@ periporo_cli_test("unstable run stops with its last good state" 1 "the last good
 periporo_cli_test("drive a triaxial path" 0 "^wrote .*out$" -- drive ${PROJECT_SOURCE_DIR}/examples/material_point/triaxial_drucker_prager.xml -o @OUT@)
 periporo_cli_test("drive refuses a bad matching" 2 "bad_matching.xml:8: <material>: attribute 'matching' = \"outer\" is not one of" -- drive ${data}/bad_matching.xml -o @OUT@)
 periporo_cli_test("xml reference is current" 0 ".*" -- @DIFF@ ${PROJECT_SOURCE_DIR}/docs/xml-reference.md)
+
+# An out-of-tree plugin built against the installed CMake package (examples/custom_material).
+add_test(NAME "cli: out-of-tree plugin via find_package(periporo)"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: out-of-tree plugin via find_package(periporo)" PROPERTIES LABELS cli)
