@@ -2,5 +2,12 @@ add_executable(bench_step bench_step.cpp ${PROJECT_SOURCE_DIR}/tests/support/sce
 target_include_directories(bench_step PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench_step PRIVATE periporo_core periporo_modules)
 target_compile_definitions(bench_step PRIVATE PERIPORO_TEST_PLUGIN_DIR="${PERIPORO_BUILD_PLUGIN_DIR}")
-add_dependencies(bench_step periporo_elastic)
+add_dependencies(bench_step periporo_elastic periporo_drucker_prager)
 periporo_target_options(bench_step)
+
+add_executable(bench_material bench_material.cpp)
+target_include_directories(bench_material PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench_material PRIVATE periporo_core periporo_modules)
+target_compile_definitions(bench_material PRIVATE PERIPORO_TEST_PLUGIN_DIR="${PERIPORO_BUILD_PLUGIN_DIR}")
+add_dependencies(bench_material periporo_elastic periporo_drucker_prager)
+periporo_target_options(bench_material)

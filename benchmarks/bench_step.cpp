@@ -5,12 +5,16 @@
 // steps per second, and the split between deformation gradient, constitutive update
 // and force. Each figure is the best of five timings.
 //
-// usage: bench_step [--steps N] [--threads-max T]
+// usage: bench_step [--steps N] [--threads-max T] [--material hencky|dp_elastic|dp_plastic]
+//   dp_elastic: Drucker-Prager whose points stay elastic (large cohesion);
+//   dp_plastic: Drucker-Prager with (almost) no strength, so every point returns to the
+//   cone in every step.
 #include <tbb/global_control.h>
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <string>
 #include <thread>
 
@@ -43,11 +47,22 @@ double time_per_call(int repeats, Work&& work) {
   return best;
 }
 
-void bench(int D, int steps, int threads) {
+std::map<std::string, std::string> material_values(const std::string& material) {
+  if (material == "hencky") return {};
+  const std::string cohesion = material == "dp_elastic" ? "1e9" : "1e-3";
+  return {{"plugin", "drucker_prager"}, {"material", "drucker_prager"},
+          {"material_extra", "cohesion=\"" + cohesion + "\" friction_angle=\"30\" dilation_angle=\"10\" "
+                             "matching=\"outer_cone\""}};
+}
+
+void bench(int D, int steps, int threads, const std::string& material) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   testing::Environment env;
   const char* upper = D == 3 ? "3 3 3" : "16.5 16.5";
-  Scene scene = env.build(testing::block_scene(D, {{"upper", upper}, {"stabilization", "0.5"}}));
+  auto values = material_values(material);
+  values["upper"] = upper;
+  values["stabilization"] = "0.5";
+  Scene scene = env.build(testing::block_scene(D, values));
   Simulation& sim = *scene.simulation;
   Model& m = sim.model;
   // A small non-uniform initial velocity so every point deforms.
@@ -65,8 +80,9 @@ void bench(int D, int steps, int threads) {
     compute_force_density(m);
   });
   const double bonds = double(m.bonds.bond_count());
-  std::printf("%dD  points %7zu  bonds %9zu (%5.1f/point)  threads %d  steps %d\n", D,
-              m.point_count(), m.bonds.bond_count(), bonds / double(m.point_count()), threads, steps);
+  std::printf("%dD  %s  points %7zu  bonds %9zu (%5.1f/point)  threads %d  steps %d\n", D,
+              material.c_str(), m.point_count(), m.bonds.bond_count(), bonds / double(m.point_count()),
+              threads, steps);
   std::printf("    full step      %8.3f ms   %6.2f ns/bond/step   %7.1f steps/s\n", 1e3 * t_step,
               1e9 * t_step / bonds, 1.0 / t_step);
   std::printf("    deformation F  %8.3f ms   %6.2f ns/bond\n", 1e3 * t_F, 1e9 * t_F / bonds);
@@ -80,14 +96,20 @@ void bench(int D, int steps, int threads) {
 
 int main(int argc, char** argv) {
   int steps = 20;
+  std::string material = "hencky";
   int threads_max = static_cast<int>(std::thread::hardware_concurrency());
   for (int k = 1; k + 1 < argc; k += 2) {
     const std::string a = argv[k];
     if (a == "--steps") steps = std::atoi(argv[k + 1]);
     else if (a == "--threads-max") threads_max = std::atoi(argv[k + 1]);
+    else if (a == "--material") material = argv[k + 1];
   }
-  std::printf("bench_step: Hencky elastic, stabilisation 0.5, constant influence, delta = 3.015 dx\n");
+  if (material != "hencky" && material != "dp_elastic" && material != "dp_plastic") {
+    std::fprintf(stderr, "bench_step: unknown material '%s'\n", material.c_str());
+    return 2;
+  }
+  std::printf("bench_step: %s, stabilisation 0.5, constant influence, delta = 3.015 dx\n", material.c_str());
   for (int D : {3, 2})
-    for (int threads = 1; threads <= std::min(2, threads_max); ++threads) bench(D, steps, threads);
+    for (int threads = 1; threads <= std::min(2, threads_max); ++threads) bench(D, steps, threads, material);
   return 0;
 }
