@@ -1,0 +1,112 @@
+// CSV snapshots of point fields: one file per write with the deformed and reference
+#include <algorithm>
+// positions and the requested fields (vectors as _x _y _z, tensors as _xx _xy ...), and
+// an index file of times. For plotting with ordinary tools (scripts/plot_fields.py).
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "modules/output/point_fields.hpp"
+#include "periporo/base/registry.hpp"
+#include "periporo/interfaces/output.hpp"
+#include "periporo/simulation/setup_context.hpp"
+
+namespace periporo {
+namespace {
+
+class PointTable final : public Output {
+ public:
+  explicit PointTable(const Parameters& p) : parameters_(p), name_(p.string("name")) {
+    std::stringstream words(p.string("fields"));
+    for (std::string w; words >> w;) requested_.push_back(w);
+  }
+  static ParameterSchema schema() {
+    ParameterSchema s;
+    s.string("name", "Base name: NAME_index.csv and NAME/NAME_000000.csv ...").default_value("points");
+    s.string("fields", "Space-separated point fields (as for the vtk output), or material_fields.")
+        .default_value("displacement material_fields");
+    return s;
+  }
+  static const char* summary() {
+    return "CSV snapshots of point positions and fields, with an index of times (for plots).";
+  }
+
+  void bind(const SetupContext& context) override {
+    const Model& m = context.model();
+    std::vector<std::string> expanded;
+    for (const auto& r : requested_) {
+      if (r != "material_fields") {
+        expanded.push_back(r);
+        continue;
+      }
+      for (const auto& mat : m.materials)
+        for (const auto& f : mat.model->output_fields())
+          if (std::find(expanded.begin(), expanded.end(), f.name) == expanded.end()) expanded.push_back(f.name);
+    }
+    requested_ = expanded;
+    const auto fields = available_point_fields(m);
+    for (const auto& r : requested_) {
+      if (std::none_of(fields.begin(), fields.end(), [&](const PointField& f) { return f.name == r; }))
+        parameters_.fail("fields", "unknown field '" + r + "'");
+    }
+  }
+
+  void open(const std::filesystem::path& directory) override {
+    directory_ = directory;
+    std::filesystem::create_directories(directory_ / name_);
+    index_.open(directory_ / (name_ + "_index.csv"));
+    index_ << "step,time,file\n" << std::setprecision(17);
+  }
+
+  void write(const Model& m) override {
+    std::ostringstream file;
+    file << name_ << "_" << std::setw(6) << std::setfill('0') << count_++ << ".csv";
+    const std::filesystem::path relative = std::filesystem::path(name_) / file.str();
+    std::ofstream out(directory_ / relative);
+    out << std::setprecision(10);
+    const char* axes = "xyz";
+    for (int d = 0; d < m.dimension; ++d) out << (d ? "," : "") << axes[d];
+    for (int d = 0; d < m.dimension; ++d) out << ",X" << axes[d];
+    std::vector<std::vector<double>> values;
+    std::vector<int> components;
+    for (const auto& f : available_point_fields(m)) {
+      if (std::find(requested_.begin(), requested_.end(), f.name) == requested_.end()) continue;
+      values.emplace_back();
+      f.fill(m, values.back());
+      components.push_back(f.components);
+      for (int c = 0; c < f.components; ++c) out << "," << f.name << suffix(f.components, c);
+    }
+    out << "\n";
+    for (Size i = 0; i < m.point_count(); ++i) {
+      for (int d = 0; d < m.dimension; ++d) out << (d ? "," : "") << m.position[m.dimension * i + d];
+      for (int d = 0; d < m.dimension; ++d) out << "," << m.reference_position[m.dimension * i + d];
+      for (std::size_t f = 0; f < values.size(); ++f)
+        for (int c = 0; c < components[f]; ++c) out << "," << values[f][components[f] * i + c];
+      out << "\n";
+    }
+    if (!out) throw RunError("could not write " + (directory_ / relative).string());
+    index_ << m.step << "," << m.time << "," << relative.string() << "\n";
+    index_.flush();
+  }
+
+ private:
+  static std::string suffix(int components, int c) {
+    static const char* vector[] = {"_x", "_y", "_z"};
+    static const char* tensor[] = {"_xx", "_xy", "_xz", "_yx", "_yy", "_yz", "_zx", "_zy", "_zz"};
+    if (components == 3) return vector[c];
+    if (components == 9) return tensor[c];
+    return components == 1 ? "" : "_" + std::to_string(c);
+  }
+
+  Parameters parameters_;
+  std::string name_;
+  std::vector<std::string> requested_;
+  std::filesystem::path directory_;
+  std::ofstream index_;
+  int count_ = 0;
+};
+
+const BuiltinRegistration registration([](Registry& r) { r.output.add<PointTable>("point_table"); });
+
+}  // namespace
+}  // namespace periporo
