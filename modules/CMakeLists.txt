@@ -11,6 +11,7 @@ add_library(periporo_modules OBJECT
   output/vtk_series.cpp
   output/csv_histories.cpp
   output/point_table.cpp
+  diagnostics/second_order_work.cpp
 )
 target_include_directories(periporo_modules PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(periporo_modules PUBLIC periporo_core PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

@@ -36,7 +36,8 @@ periporo_test_suite(verification
   verification/test_rigid_rotation.cpp
   verification/test_wave_speed.cpp
   verification/test_drucker_prager.cpp
-  verification/test_affine_plasticity.cpp)
+  verification/test_affine_plasticity.cpp
+  verification/test_second_order_work.cpp)
 periporo_test_suite(regression
   regression/test_determinism.cpp
   regression/test_bad_input.cpp)

@@ -5,6 +5,7 @@
 
 #include "apps/periporo/commands.hpp"
 #include "periporo/base/registry.hpp"
+#include "periporo/interfaces/diagnostic.hpp"
 #include "periporo/plugin/plugin_loader.hpp"
 #include "periporo/scene/material_point_file.hpp"
 #include "periporo/scene/scene_builder.hpp"
@@ -84,6 +85,7 @@ int list_command(bool markdown) {
     text_family(out, registry.integrator);
     text_family(out, registry.boundary);
     text_family(out, registry.output);
+    text_family(out, registry.diagnostic);
     return 0;
   }
   out << "# XML reference\n\n"
@@ -104,6 +106,14 @@ int list_command(bool markdown) {
   markdown_family(out, registry.integrator, "integrator");
   markdown_family(out, registry.boundary, "boundary_conditions/boundary");
   markdown_family(out, registry.output, "outputs/output");
+  out << "## diagnostics\n\nNot written in scenes: a diagnostic is created when an output "
+         "asks for one of its fields (for example `fields=\"second_order_work\"`).\n\n";
+  for (const auto& [name, e] : registry.diagnostic.entries()) {
+    out << "### `" << name << "`\n\n" << e.summary << " *(" << e.origin << ")*\n\n";
+    const auto d = e.create(validate_parameters(e.schema, {}, {"list", 0, ""}, 3));
+    for (const auto& f : d->fields()) out << "- `" << f.name << "`: " << cell(f.doc) << "\n";
+    out << "\n";
+  }
   return 0;
 }
 

@@ -31,6 +31,8 @@ class PointTable final : public Output {
     return "CSV snapshots of point positions and fields, with an index of times (for plots).";
   }
 
+  std::vector<std::string> requested_fields() const override { return requested_; }
+
   void bind(const SetupContext& context) override {
     const Model& m = context.model();
     std::vector<std::string> expanded;

@@ -44,6 +44,8 @@ class VtkSeries final : public Output {
     return "VTK .vtu snapshots in the deformed configuration plus a .pvd time series.";
   }
 
+  std::vector<std::string> requested_fields() const override { return requested_; }
+
   void bind(const SetupContext& context) override {
     const auto fields = available_point_fields(context.model());
     expand_material_fields(context.model());

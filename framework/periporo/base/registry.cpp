@@ -2,6 +2,7 @@
 
 #include "periporo/interfaces/boundary_condition.hpp"
 #include "periporo/interfaces/constitutive_model.hpp"
+#include "periporo/interfaces/diagnostic.hpp"
 #include "periporo/interfaces/influence_function.hpp"
 #include "periporo/interfaces/integrator.hpp"
 #include "periporo/interfaces/neighbor_search.hpp"
@@ -57,7 +58,8 @@ Registry::Registry()
       material("material", material_common_schema()),
       integrator("integrator", integrator_common_schema()),
       boundary("boundary condition", boundary_common_schema()),
-      output("output", output_common_schema()) {}
+      output("output", output_common_schema()),
+      diagnostic("diagnostic") {}
 
 void Registry::set_origin(const std::string& origin) {
   influence.set_origin(origin);
@@ -66,6 +68,7 @@ void Registry::set_origin(const std::string& origin) {
   integrator.set_origin(origin);
   boundary.set_origin(origin);
   output.set_origin(origin);
+  diagnostic.set_origin(origin);
 }
 
 namespace {

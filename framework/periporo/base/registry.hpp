@@ -19,6 +19,7 @@ class ConstitutiveModel;
 class Integrator;
 class BoundaryCondition;
 class Output;
+class Diagnostic;
 
 template <class Base>
 class Factory {
@@ -97,6 +98,7 @@ struct Registry {
   Factory<Integrator> integrator;
   Factory<BoundaryCondition> boundary;
   Factory<Output> output;
+  Factory<Diagnostic> diagnostic;
 
   void set_origin(const std::string& origin);
 

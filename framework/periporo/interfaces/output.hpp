@@ -3,6 +3,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace periporo {
 
@@ -14,6 +16,9 @@ class Output {
   virtual ~Output() = default;
   // Resolves regions and checks requested fields (before anything is written).
   virtual void bind(const SetupContext& /*context*/) {}
+  // Point fields this output will ask for (before bind); fields provided by a registered
+  // diagnostic make the scene create that diagnostic.
+  virtual std::vector<std::string> requested_fields() const { return {}; }
   // Whether this output needs the energy ledger (kinetic, strain, external work).
   virtual bool needs_energy() const { return false; }
   // Creates its files inside the run's output folder.

@@ -7,6 +7,7 @@
 #include "periporo/base/registry.hpp"
 #include "periporo/discretization/bond_families.hpp"
 #include "periporo/geometry/lattice.hpp"
+#include "periporo/interfaces/diagnostic.hpp"
 #include "periporo/interfaces/influence_function.hpp"
 #include "periporo/interfaces/neighbor_search.hpp"
 #include "periporo/mechanics/stable_time_step.hpp"
@@ -311,12 +312,29 @@ class SceneReader : private ElementReader {
     const auto section = doc_.root().child("outputs");
     if (!section) return;
     expect_children(section, {"output"});
-    const SetupContext context(sim.model, regions_);
     for (const auto& n : section.children("output")) {
       Parameters p;
       auto out = create(registry_.output, n, &p);
-      out->bind(context);
       sim.outputs.push_back({n.attribute("type").value(), std::move(out), Schedule::from(p)});
+    }
+    create_requested_diagnostics(sim);
+    const SetupContext context(sim.model, regions_);
+    for (auto& o : sim.outputs) o.output->bind(context);
+  }
+
+  // A diagnostic exists only if an output asks for one of its fields.
+  void create_requested_diagnostics(Simulation& sim) {
+    std::vector<std::string> requested;
+    for (const auto& o : sim.outputs)
+      for (const auto& f : o.output->requested_fields()) requested.push_back(f);
+    for (const auto& [type, entry] : registry_.diagnostic.entries()) {
+      auto diagnostic = entry.create(validate_parameters(entry.schema, {}, where(doc_.root()), dimension_));
+      bool wanted = false;
+      for (const auto& f : diagnostic->fields())
+        wanted = wanted || std::find(requested.begin(), requested.end(), f.name) != requested.end();
+      if (!wanted) continue;
+      diagnostic->bind(sim.model);
+      sim.diagnostics.push_back(std::move(diagnostic));
     }
   }
 

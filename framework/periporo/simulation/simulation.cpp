@@ -12,10 +12,16 @@ long Simulation::total_steps() const {
 }
 
 void Simulation::write_due_outputs(bool final_step) {
-  for (auto& o : outputs) {
-    const bool due = o.schedule.due(model.step, model.time, time_step);
-    if (due || final_step) o.output->write(model);
+  std::vector<bool> due(outputs.size());
+  bool any = false;
+  for (std::size_t k = 0; k < outputs.size(); ++k) {
+    due[k] = outputs[k].schedule.due(model.step, model.time, time_step) || final_step;
+    any = any || due[k];
   }
+  if (!any) return;
+  for (auto& d : diagnostics) d->update(model);
+  for (std::size_t k = 0; k < outputs.size(); ++k)
+    if (due[k]) outputs[k].output->write(model);
 }
 
 void Simulation::run(const std::filesystem::path& directory,
@@ -26,10 +32,12 @@ void Simulation::run(const std::filesystem::path& directory,
   const long steps = total_steps();
   write_due_outputs(steps == 0);
   for (long n = 0; n < steps; ++n) {
+    for (auto& d : diagnostics) d->before_step(model);
     try {
       integrator->step(model, time_step);
     } catch (const RunError& e) {
       // The integrator left the model at the start of the failed step: write it.
+      for (auto& d : diagnostics) d->update(model);
       for (auto& o : outputs) o.output->write(model);
       for (auto& o : outputs) o.output->close();
       std::ostringstream msg;

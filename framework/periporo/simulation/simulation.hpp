@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "periporo/base/schedule.hpp"
+#include "periporo/interfaces/diagnostic.hpp"
 #include "periporo/interfaces/integrator.hpp"
 #include "periporo/interfaces/output.hpp"
 #include "periporo/simulation/model.hpp"
@@ -36,6 +37,7 @@ class Simulation {
   double end_time = 0;
   std::string time_step_origin;  // "scene" or "estimate x safety"
   std::vector<ScheduledOutput> outputs;
+  std::vector<std::unique_ptr<Diagnostic>> diagnostics;  // only those an output asked for
 
   long total_steps() const;
   // Opens the outputs in `directory` (which must exist), runs to end_time, closes them.

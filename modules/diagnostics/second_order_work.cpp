@@ -1,0 +1,95 @@
+// Second-order work (numerics.md 6): the instability indicator of Hill, in its local
+// finite-strain form W2 = dP : dF and its nonlocal (state-based) form
+//   W2_nl,i = sum_j dT_ij . dY_ij beta V_j = dP_i : dF_i + G_i sum_j w_ij |dz_ij|^2,
+// the stabilisation part reported separately since it can only raise W2. Rates are
+// increments over the last step divided by dt^2. Created only when an output asks for
+// one of its fields; it then keeps P and x of the previous step (a copy per step).
+#include <cmath>
+
+#include "periporo/base/parallel.hpp"
+#include "periporo/base/registry.hpp"
+#include "periporo/interfaces/diagnostic.hpp"
+#include "periporo/simulation/model.hpp"
+
+namespace periporo {
+namespace {
+
+class SecondOrderWork final : public Diagnostic {
+ public:
+  explicit SecondOrderWork(const Parameters&) {}
+  static ParameterSchema schema() { return {}; }
+  static const char* summary() {
+    return "Second-order work dP:dF (local), its normalised form, the nonlocal bond form and "
+           "its stabilisation part; fields second_order_work*.";
+  }
+
+  std::vector<StateVariable> fields() const override {
+    return {{"second_order_work", 1, "local dP:dF / dt^2 over the last step (Pa/s^2)"},
+            {"second_order_work_normalized", 1, "dP:dF / (|dP| |dF|), in [-1, 1]"},
+            {"second_order_work_nonlocal", 1, "sum_j dT.dY beta V / dt^2: local plus stabilisation part"},
+            {"second_order_work_stabilization", 1, "G sum_j w |dz|^2 / dt^2, the stabilisation part (>= 0)"}};
+  }
+
+  void bind(Model& m) override {
+    for (const auto& f : fields()) m.extra_fields[f.name] = {1, std::vector<double>(m.point_count(), 0.0), f.doc};
+  }
+
+  void before_step(const Model& m) override {
+    P_old_ = m.piola_stress;
+    F_old_ = m.deformation_gradient;
+    x_old_ = m.position;
+    t_old_ = m.time;
+  }
+
+  void update(Model& m) override {
+    if (P_old_.empty() || m.time <= t_old_) return;  // no step taken yet
+    const double dt2 = (m.time - t_old_) * (m.time - t_old_);
+    auto& local = m.extra_fields.at("second_order_work").values;
+    auto& normalized = m.extra_fields.at("second_order_work_normalized").values;
+    auto& nonlocal = m.extra_fields.at("second_order_work_nonlocal").values;
+    auto& stabilization = m.extra_fields.at("second_order_work_stabilization").values;
+    parallel_for_chunks(m.point_count(), [&](Size begin, Size end) {
+      for (Size i = begin; i < end; ++i) {
+        const Mat3 dP = m.piola_stress[i] - P_old_[i];
+        const Mat3 dF = m.deformation_gradient[i] - F_old_[i];
+        const double w2 = (dP.array() * dF.array()).sum();
+        const double norms = dP.norm() * dF.norm();
+        const double stab = m.dimension == 2 ? stabilization_part<2>(m, i, dF) : stabilization_part<3>(m, i, dF);
+        local[i] = w2 / dt2;
+        normalized[i] = norms > 0 ? w2 / norms : 0.0;
+        stabilization[i] = stab / dt2;
+        nonlocal[i] = (w2 + stab) / dt2;
+      }
+    });
+  }
+
+ private:
+  // G_i sum_j w_ij |dz_ij|^2 with dz = dY - dF xi.
+  template <int D>
+  double stabilization_part(const Model& m, Size i, const Mat3& dF3) const {
+    if (m.stabilization_modulus[i] == 0.0) return 0.0;
+    const Mat<D> dF = dF3.topLeftCorner<D, D>();
+    const double* X = m.reference_position.data();
+    const double* x = m.position.data();
+    const double* x0 = x_old_.data();
+    double sum = 0;
+    for (Size b = m.bonds.offset[i]; b < m.bonds.offset[i + 1]; ++b) {
+      const Index j = m.bonds.neighbor[b];
+      const Vec<D> xi = vec_at<D>(X, j) - vec_at<D>(X, i);
+      const Vec<D> dY = (vec_at<D>(x, j) - vec_at<D>(x, i)) - (vec_at<D>(x0, j) - vec_at<D>(x0, i));
+      sum += m.bonds.weight[b] * (dY - dF * xi).squaredNorm();
+    }
+    return m.stabilization_modulus[i] * sum;
+  }
+
+  std::vector<Mat3> P_old_, F_old_;
+  std::vector<double> x_old_;
+  double t_old_ = 0;
+};
+
+const BuiltinRegistration registration([](Registry& r) {
+  r.diagnostic.add<SecondOrderWork>("second_order_work");
+});
+
+}  // namespace
+}  // namespace periporo
