@@ -11,3 +11,11 @@ target_link_libraries(bench_material PRIVATE periporo_core periporo_modules)
 target_compile_definitions(bench_material PRIVATE PERIPORO_TEST_PLUGIN_DIR="${PERIPORO_BUILD_PLUGIN_DIR}")
 add_dependencies(bench_material periporo_elastic periporo_drucker_prager)
 periporo_target_options(bench_material)
+
+add_executable(shear_bands_study shear_bands_study.cpp)
+target_include_directories(shear_bands_study PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(shear_bands_study PRIVATE periporo_core periporo_modules)
+target_compile_definitions(shear_bands_study PRIVATE PERIPORO_TEST_PLUGIN_DIR="${PERIPORO_BUILD_PLUGIN_DIR}"
+                                                     PERIPORO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(shear_bands_study periporo_drucker_prager)
+periporo_target_options(shear_bands_study)

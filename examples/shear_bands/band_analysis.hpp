@@ -1,0 +1,154 @@
+// Measurements of the biaxial shear-band example, shared by its test and its study
+// program: the loading curve (top platen reaction against platen displacement), peak
+// and softening, localisation of the equivalent plastic shear strain, the inclination
+// and width of the two conjugate bands, and the sign of the second-order work in them.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+
+#include "periporo/simulation/model.hpp"
+
+namespace periporo::shear_bands {
+
+struct LoadPoint {
+  double displacement;  // platen displacement, positive downward (m)
+  double force;         // platen reaction, positive in compression (N per m thickness)
+};
+
+struct Band {
+  double angle_deg = 0;  // inclination from the horizontal (minor principal stress direction)
+  double width = 0;      // 2.355 x weighted standard deviation across the band (m)
+  std::size_t points = 0;
+};
+
+struct Report {
+  double peak_force = 0, peak_displacement = 0;
+  double final_force = 0, final_displacement = 0;
+  double softening = 0;  // (peak - final) / peak
+  double max_strain = 0, mean_strain = 0;
+  Band rising, falling;  // band through bottom-left/top-right, and top-left/bottom-right
+  double w2_band = 0, w2_outside = 0;  // mean nonlocal second-order work in and outside bands
+  double w2_negative_fraction_band = 0;  // fraction of band points with W2 < 0
+};
+
+// Values of a material output field (NaN for points of other materials).
+inline std::vector<double> material_field(const Model& m, const std::string& name) {
+  std::vector<double> out(m.point_count(), std::numeric_limits<double>::quiet_NaN());
+  for (Size k = 0; k < m.materials.size(); ++k) {
+    const auto fields = m.materials[k].model->output_fields();
+    for (std::size_t f = 0; f < fields.size(); ++f) {
+      if (fields[f].name != name) continue;
+      std::vector<double> local(m.materials[k].points.size());
+      m.materials[k].model->evaluate_output(m.material_batch(k), f, local.data());
+      for (Size p = 0; p < local.size(); ++p) out[m.materials[k].points[p]] = local[p];
+    }
+  }
+  return out;
+}
+
+// Principal direction of a weighted point set: inclination (deg from x, in [0, 90]) and
+// the weighted spread across it.
+inline Band fit_band(const std::vector<Eigen::Vector2d>& p, const std::vector<double>& w) {
+  Band b;
+  b.points = p.size();
+  if (p.size() < 3) return b;
+  double total = 0;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    mean += w[k] * p[k];
+    total += w[k];
+  }
+  mean /= total;
+  Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
+  for (std::size_t k = 0; k < p.size(); ++k) C += w[k] * (p[k] - mean) * (p[k] - mean).transpose();
+  C /= total;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(C);
+  const Eigen::Vector2d along = eig.eigenvectors().col(1);
+  b.angle_deg = std::atan2(std::abs(along.y()), std::abs(along.x())) * 180.0 / std::numbers::pi;
+  b.width = 2.355 * std::sqrt(std::max(0.0, eig.eigenvalues()(0)));
+  return b;
+}
+
+// Analyses the specimen points (reference y in [0, height]) at the end of a run.
+inline Report analyse(const Model& m, const std::vector<LoadPoint>& curve, double width, double height,
+                      const std::vector<double>* second_order_work = nullptr) {
+  Report r;
+  for (const auto& c : curve)
+    if (c.force > r.peak_force) {
+      r.peak_force = c.force;
+      r.peak_displacement = c.displacement;
+    }
+  if (!curve.empty()) {
+    r.final_force = curve.back().force;
+    r.final_displacement = curve.back().displacement;
+  }
+  r.softening = r.peak_force > 0 ? (r.peak_force - r.final_force) / r.peak_force : 0;
+
+  const std::vector<double> strain = material_field(m, "equivalent_plastic_shear_strain");
+  std::vector<Size> specimen;
+  for (Size i = 0; i < m.point_count(); ++i) {
+    const double Y = m.reference_position[2 * i + 1];
+    if (Y > 0 && Y < height && std::isfinite(strain[i])) specimen.push_back(i);
+  }
+  double sum = 0;
+  for (Size i : specimen) {
+    sum += strain[i];
+    r.max_strain = std::max(r.max_strain, strain[i]);
+  }
+  r.mean_strain = sum / double(specimen.size());
+  // Band points: strain above the 80th percentile, away from the central crossing.
+  std::vector<double> sorted;
+  for (Size i : specimen) sorted.push_back(strain[i]);
+  std::sort(sorted.begin(), sorted.end());
+  const double threshold = sorted[static_cast<Size>(0.8 * double(sorted.size()))];
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (Size i : specimen) centre += Eigen::Vector2d(m.position[2 * i], m.position[2 * i + 1]);
+  centre /= double(specimen.size());
+  std::vector<Eigen::Vector2d> rising, falling;
+  std::vector<double> w_rising, w_falling;
+  double w2_in = 0, w2_out = 0;
+  Size n_in = 0, n_out = 0, negative_in = 0;
+  for (Size i : specimen) {
+    const Eigen::Vector2d x(m.position[2 * i], m.position[2 * i + 1]);
+    const Eigen::Vector2d d = x - centre;
+    const bool in_band = strain[i] >= threshold;
+    if (second_order_work) {
+      const double w2 = (*second_order_work)[i];
+      if (in_band) {
+        w2_in += w2;
+        ++n_in;
+        negative_in += w2 < 0;
+      } else {
+        w2_out += w2;
+        ++n_out;
+      }
+    }
+    if (!in_band || d.norm() < 0.15 * width) continue;
+    (d.x() * d.y() > 0 ? rising : falling).push_back(x);
+    (d.x() * d.y() > 0 ? w_rising : w_falling).push_back(strain[i]);
+  }
+  r.rising = fit_band(rising, w_rising);
+  r.falling = fit_band(falling, w_falling);
+  if (n_in) {
+    r.w2_band = w2_in / double(n_in);
+    r.w2_negative_fraction_band = double(negative_in) / double(n_in);
+  }
+  if (n_out) r.w2_outside = w2_out / double(n_out);
+  return r;
+}
+
+// Homogeneous plane-strain estimate of the peak axial stress: Mohr-Coulomb failure with
+// the minor principal stress equal to the confinement p0 (compression positive):
+// sigma_1 = (p0 (1 + sin phi) + 2 c cos phi) / (1 - sin phi).
+inline double mohr_coulomb_peak_stress(double p0, double cohesion, double friction_deg) {
+  const double phi = friction_deg * std::numbers::pi / 180.0;
+  return (p0 * (1 + std::sin(phi)) + 2 * cohesion * std::cos(phi)) / (1 - std::sin(phi));
+}
+
+}  // namespace periporo::shear_bands

@@ -1,0 +1,71 @@
+// Runs examples/shear_bands/shear_bands.xml in-process at a given spacing (same horizon
+// ratio; platen layers kept 2 horizons thick) and stabilisation coefficient, recording the
+// loading curve, and analyses the result. Used by the coarse test and the study program.
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <sstream>
+
+#include "examples/shear_bands/band_analysis.hpp"
+#include "periporo/base/registry.hpp"
+#include "periporo/plugin/plugin_loader.hpp"
+#include "periporo/scene/scene_builder.hpp"
+
+namespace periporo::shear_bands {
+
+struct RunResult {
+  double spacing = 0, stabilization = 0, wall_seconds = 0;
+  Size points = 0;
+  std::vector<LoadPoint> curve;
+  Report report;
+};
+
+inline std::string number(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+inline RunResult run_example(double spacing, double stabilization, double end_time, bool analyse_result = true) {
+  Registry registry = Registry::with_builtins();
+  PluginLoader plugins({PERIPORO_TEST_PLUGIN_DIR});
+  const double layer = 2 * 3.015 * spacing;
+  SceneOptions options;
+  options.overrides = {"discretization.spacing=" + number(spacing),
+                       "stabilization.coefficient=" + number(stabilization),
+                       "integrator.end_time=" + number(end_time),
+                       "bodies/body[specimen]/box.lower=0 " + number(-layer),
+                       "bodies/body[specimen]/box.upper=1 " + number(2 + layer)};
+  Scene scene = build_scene_from_file(std::filesystem::path(PERIPORO_SOURCE_DIR) / "examples/shear_bands/shear_bands.xml",
+                                      registry, plugins, options);
+  Simulation& sim = *scene.simulation;
+  const Model& m = sim.model;
+  std::vector<Index> top;
+  for (Size i = 0; i < m.point_count(); ++i)
+    if (m.reference_position[2 * i + 1] > 2.0) top.push_back(static_cast<Index>(i));
+  RunResult result;
+  result.spacing = spacing;
+  result.stabilization = stabilization;
+  result.points = m.point_count();
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("periporo_shear_bands_" + number(spacing) + "_" + number(stabilization));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto start = std::chrono::steady_clock::now();
+  sim.run(dir, [&](const Progress& p) {
+    if (p.step % 25 != 0 && p.step != p.total_steps) return;
+    const double u = -m.displacement[2 * top.front() + 1];
+    result.curve.push_back({u, -m.reaction_force(top).y()});
+  });
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::filesystem::remove_all(dir);
+  if (analyse_result) {
+    const auto it = m.extra_fields.find("second_order_work_nonlocal");
+    result.report = analyse(m, result.curve, 1.0, 2.0, it == m.extra_fields.end() ? nullptr : &it->second.values);
+  }
+  return result;
+}
+
+}  // namespace periporo::shear_bands
