@@ -52,26 +52,58 @@ inline std::vector<double> material_field(const Model& m, const std::string& nam
   return out;
 }
 
-// Principal direction of a weighted point set: inclination (deg from x, in [0, 90]) and
-// the weighted spread across it.
-inline Band fit_band(const std::vector<Eigen::Vector2d>& p, const std::vector<double>& w) {
+// A band through the centre of the specimen: its inclination is the angle (from the
+// horizontal) of the line through the centre along which the mean plastic strain is
+// largest (a ridge search over 20-85 deg in 0.25 deg steps); its width is the full width at
+// half maximum of the strain profile across that line. `d` are positions relative to the
+// centre of the points of one pair of opposite quadrants (the arms of one band), `sign`
+// +1 for the rising band, -1 for the falling one.
+inline Band fit_band(const std::vector<Eigen::Vector2d>& d, const std::vector<double>& strain, int sign,
+                     double spacing) {
   Band b;
-  b.points = p.size();
-  if (p.size() < 3) return b;
-  double total = 0;
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    mean += w[k] * p[k];
-    total += w[k];
+  b.points = d.size();
+  if (d.size() < 3) return b;
+  auto profile_mean = [&](double theta, double half_width) {
+    const Eigen::Vector2d normal(-std::sin(theta), sign * std::cos(theta));
+    double sum = 0;
+    int n = 0;
+    for (std::size_t k = 0; k < d.size(); ++k)
+      if (std::abs(d[k].dot(normal)) <= half_width) {
+        sum += strain[k];
+        ++n;
+      }
+    return n ? sum / n : 0.0;
+  };
+  double best = -1, best_theta = 0;
+  for (double deg = 20; deg <= 85; deg += 0.25) {
+    const double theta = deg * std::numbers::pi / 180.0, mean = profile_mean(theta, 1.5 * spacing);
+    if (mean > best) {
+      best = mean;
+      best_theta = theta;
+    }
   }
-  mean /= total;
-  Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
-  for (std::size_t k = 0; k < p.size(); ++k) C += w[k] * (p[k] - mean) * (p[k] - mean).transpose();
-  C /= total;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(C);
-  const Eigen::Vector2d along = eig.eigenvectors().col(1);
-  b.angle_deg = std::atan2(std::abs(along.y()), std::abs(along.x())) * 180.0 / std::numbers::pi;
-  b.width = 2.355 * std::sqrt(std::max(0.0, eig.eigenvalues()(0)));
+  b.angle_deg = best_theta * 180.0 / std::numbers::pi;
+  // Profile across the band in bins of one spacing.
+  const Eigen::Vector2d normal(-std::sin(best_theta), sign * std::cos(best_theta));
+  const int bins = 60;
+  std::vector<double> sum(bins, 0.0);
+  std::vector<int> count(bins, 0);
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    const int bin = static_cast<int>(std::floor(d[k].dot(normal) / spacing)) + bins / 2;
+    if (bin < 0 || bin >= bins) continue;
+    sum[bin] += strain[k];
+    ++count[bin];
+  }
+  double hi = 0, lo = 1e300;
+  for (int k = 0; k < bins; ++k)
+    if (count[k]) {
+      hi = std::max(hi, sum[k] / count[k]);
+      lo = std::min(lo, sum[k] / count[k]);
+    }
+  int above = 0;
+  for (int k = 0; k < bins; ++k)
+    if (count[k] && sum[k] / count[k] >= 0.5 * (hi + lo)) ++above;
+  b.width = above * spacing;
   return b;
 }
 
@@ -112,6 +144,7 @@ inline Report analyse(const Model& m, const std::vector<LoadPoint>& curve, doubl
   centre /= double(specimen.size());
   std::vector<Eigen::Vector2d> rising, falling;
   std::vector<double> w_rising, w_falling;
+  const double spacing = m.spacing;
   double w2_in = 0, w2_out = 0;
   Size n_in = 0, n_out = 0, negative_in = 0;
   for (Size i : specimen) {
@@ -129,12 +162,15 @@ inline Report analyse(const Model& m, const std::vector<LoadPoint>& curve, doubl
         ++n_out;
       }
     }
-    if (!in_band || d.norm() < 0.15 * width) continue;
-    (d.x() * d.y() > 0 ? rising : falling).push_back(x);
+    // Arms of the X only: away from the crossing and from the platens (where the bands
+    // bend into the rough contact).
+    const double Y = m.reference_position[2 * i + 1];
+    if (d.norm() < 0.2 * width || Y < 0.1 * height || Y > 0.9 * height) continue;
+    (d.x() * d.y() > 0 ? rising : falling).push_back(d);
     (d.x() * d.y() > 0 ? w_rising : w_falling).push_back(strain[i]);
   }
-  r.rising = fit_band(rising, w_rising);
-  r.falling = fit_band(falling, w_falling);
+  r.rising = fit_band(rising, w_rising, +1, spacing);
+  r.falling = fit_band(falling, w_falling, -1, spacing);
   if (n_in) {
     r.w2_band = w2_in / double(n_in);
     r.w2_negative_fraction_band = double(negative_in) / double(n_in);

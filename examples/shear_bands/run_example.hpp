@@ -1,5 +1,6 @@
 // Runs examples/shear_bands/shear_bands.xml in-process at a given spacing (same horizon
-// ratio; platen layers kept 2 horizons thick) and stabilisation coefficient, recording the
+// ratio; platen layers kept 2 horizons thick, pressure layers one point thick) and
+// stabilisation coefficient, recording the
 // loading curve, and analyses the result. Used by the coarse test and the study program.
 #pragma once
 
@@ -37,7 +38,10 @@ inline RunResult run_example(double spacing, double stabilization, double end_ti
                        "stabilization.coefficient=" + number(stabilization),
                        "integrator.end_time=" + number(end_time),
                        "bodies/body[specimen]/box.lower=0 " + number(-layer),
-                       "bodies/body[specimen]/box.upper=1 " + number(2 + layer)};
+                       "bodies/body[specimen]/box.upper=1 " + number(2 + layer),
+                       // the confining pressure acts on exactly one column of points
+                       "regions/region[left_side]/box.upper=" + number(spacing) + " 2",
+                       "regions/region[right_side]/box.lower=" + number(1 - spacing) + " 0"};
   Scene scene = build_scene_from_file(std::filesystem::path(PERIPORO_SOURCE_DIR) / "examples/shear_bands/shear_bands.xml",
                                       registry, plugins, options);
   Simulation& sim = *scene.simulation;

@@ -5,6 +5,9 @@
 //  - pressure: follows the deformed surface; by Nanson's formula n da = J F^-T N dA, the
 //    force per reference area is -p J F^-T N, with N the reference outward normal and F
 //    the point's deformation gradient.
+#include <cmath>
+#include <sstream>
+
 #include "periporo/base/registry.hpp"
 #include "periporo/base/tensor.hpp"
 #include "periporo/base/time_function.hpp"
@@ -88,6 +91,26 @@ class Pressure final : public SurfaceLoad {
   }
   static const char* summary() {
     return "Pressure on a surface layer that follows the deformed normal (J F^-T N).";
+  }
+  // The layer must be as thick as layer_thickness, or the total force would be wrong by
+  // the ratio: a region two points deep with the default thickness dx doubles it.
+  void bind(const SetupContext& context) override {
+    SurfaceLoad::bind(context);
+    const Model& m = context.model();
+    double lo = 1e300, hi = -1e300;
+    for (Index i : points_) {
+      const double s = m.point_vector(m.reference_position, i).dot(normal_);
+      lo = std::min(lo, s);
+      hi = std::max(hi, s);
+    }
+    const double layers = std::round((hi - lo) / m.spacing) + 1;
+    if (std::abs(layers * m.spacing - thickness_) > 0.5 * m.spacing) {
+      std::ostringstream msg;
+      msg << "region '" << parameters_.string("region") << "' is " << layers
+          << " point layers deep along the normal but the load is spread over a layer_thickness of "
+          << thickness_ << " m: select one layer of points, or set layer_thickness = " << layers * m.spacing;
+      parameters_.fail("region", msg.str());
+    }
   }
   void add_force_density(Model& m, double t) const override {
     const double scale = -pressure_ * function_.value(t) / thickness_;

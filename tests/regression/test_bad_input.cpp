@@ -146,3 +146,13 @@ TEST_CASE("Drucker-Prager: each bad parameter is refused at the material element
   CHECK_THAT(with("matching=\"plane_strain_non_associated\"", ""), Contains("'matching': missing"));
   CHECK_THAT(dp_error(dp_ok + " a1=\"0.5\""), Contains("give either a1, a2, a3 or friction_angle"));
 }
+
+TEST_CASE("a pressure region deeper than its layer thickness is refused") {
+  const std::string xml = testing::block_scene(
+      2, {}, "<regions><region name=\"side\"><box lower=\"1.75 -1\" upper=\"3 2\"/></region></regions>\n"
+             "<boundary_conditions><boundary type=\"pressure\" region=\"side\" pressure=\"1e5\" normal=\"1 0\"/>"
+             "</boundary_conditions>\n");
+  CHECK_THAT(error_of(xml), Contains("test.xml:11: <boundary>") && Contains("is 3 point layers deep") &&
+                                Contains("set layer_thickness = 0.3"));
+  CHECK(error_of(replaced(xml, "normal=\"1 0\"", "normal=\"1 0\" layer_thickness=\"0.3\"")) == "(no error)");
+}
