@@ -40,6 +40,7 @@ periporo_test_suite(verification
   verification/test_second_order_work.cpp)
 periporo_test_suite(regression
   regression/test_determinism.cpp
-  regression/test_bad_input.cpp)
+  regression/test_bad_input.cpp
+  regression/test_shear_bands.cpp)
 
 add_subdirectory(cli)
