@@ -26,6 +26,7 @@ add_library(periporo_core SHARED
   periporo/scene/scene_builder.cpp
   periporo/scene/material_point_file.cpp
   periporo/plugin/plugin_loader.cpp
+  periporo/checkpoint/checkpoint.cpp
 )
 add_library(periporo::core ALIAS periporo_core)
 set_target_properties(periporo_core PROPERTIES OUTPUT_NAME periporo EXPORT_NAME core)
@@ -33,7 +34,7 @@ target_include_directories(periporo_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(periporo_core PUBLIC cxx_std_20)
-target_link_libraries(periporo_core PUBLIC Eigen3::Eigen TBB::tbb PRIVATE pugixml::pugixml ${CMAKE_DL_LIBS})
+target_link_libraries(periporo_core PUBLIC Eigen3::Eigen TBB::tbb PRIVATE pugixml::pugixml HDF5::HDF5 ${CMAKE_DL_LIBS})
 target_compile_definitions(periporo_core PRIVATE
   PERIPORO_BUILD_PLUGIN_DIR="${PERIPORO_BUILD_PLUGIN_DIR}"
   PERIPORO_INSTALL_PLUGIN_DIR="${PERIPORO_PLUGIN_INSTALL_DIR}")

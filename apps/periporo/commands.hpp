@@ -14,6 +14,7 @@ struct RunOptions {
   std::vector<std::string> overrides;
   bool quiet = false;
   bool overwrite = false;
+  std::string restart;  // checkpoint file to continue from
 };
 
 int run_command(const RunOptions& options);

@@ -10,7 +10,7 @@ namespace {
 
 const char* kUsage =
     "usage: periporo run SCENE [-o DIR] [--threads N] [--set PATH.ATTR=VALUE]... [--quiet] "
-    "[--overwrite]\n"
+    "[--overwrite] [--restart CHECKPOINT]\n"
     "       periporo check SCENE [--set PATH.ATTR=VALUE]...\n"
     "       periporo list [--markdown]\n"
     "       periporo drive POINT_FILE [-o CSV] [--set PATH.ATTR=VALUE]... [--overwrite]\n"
@@ -27,8 +27,10 @@ const char* kUsage =
     "                 --set integrator.end_time=0.5  --set materials/material[soil].density=1800\n"
     "  --quiet        no progress line\n"
     "  --overwrite    delete the contents of an existing output folder first\n"
+    "  --restart F    continue the run of checkpoint F (same scene and version) in its folder\n"
     "\n"
-    "exit codes: 0 success, 1 the run failed, 2 bad input\n"
+    "exit codes: 0 success, 1 the run failed, 2 bad input, 128+N stopped by signal N after\n"
+    "a checkpoint (130 for SIGINT, 143 for SIGTERM)\n"
     "plugins are searched in <plugins path=...> of the scene, PERIPORO_PLUGIN_PATH, and the\n"
     "program's installation and build folders\n";
 
@@ -80,6 +82,7 @@ int main(int argc, char** argv) {
       } else if (a == "--set") options.overrides.push_back(value("PATH.ATTR=VALUE"));
       else if (a == "--quiet" || a == "-q") options.quiet = true;
       else if (a == "--overwrite") options.overwrite = true;
+      else if (a == "--restart") options.restart = value("a checkpoint file");
       else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option " + a);
       else if (options.scene.empty()) options.scene = a;
       else throw std::invalid_argument("more than one scene given ('" + options.scene + "', '" + a + "')");
@@ -93,7 +96,7 @@ int main(int argc, char** argv) {
     return periporo::app::drive_command(options);
   }
   if (command == "check") {
-    if (options.threads || !options.output_directory.empty() || options.overwrite)
+    if (options.threads || !options.output_directory.empty() || options.overwrite || !options.restart.empty())
       return usage_error("check takes only SCENE and --set");
     return periporo::app::check_command(options);
   }

@@ -1,5 +1,9 @@
 // `periporo run` and `periporo check`.
 #include <tbb/global_control.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <sstream>
 #include <unistd.h>
 
 #include <chrono>
@@ -13,6 +17,7 @@
 #include "apps/periporo/progress_line.hpp"
 #include "periporo/base/registry.hpp"
 #include "periporo/base/version.hpp"
+#include "periporo/checkpoint/checkpoint.hpp"
 #include "periporo/plugin/plugin_loader.hpp"
 #include "periporo/scene/scene_builder.hpp"
 
@@ -90,20 +95,53 @@ int check_command(const RunOptions& options) {
   }
 }
 
+volatile std::sig_atomic_t stop_signal = 0;
+extern "C" void on_stop_signal(int signal) { stop_signal = signal; }
+
+// Checks a checkpoint against the scene and the program; restores it into the simulation.
+bool restore(const RunOptions& options, Scene& scene, std::string& problem) {
+  const CheckpointInfo info = read_checkpoint_info(options.restart);
+  if (info.version != version()) {
+    problem = options.restart + " was written by periporo " + info.version + "; this is periporo " +
+              version() + ": restart with the same version";
+    return false;
+  }
+  if (info.scene != scene.text) {
+    std::istringstream a(info.scene), b(scene.text);
+    std::string la, lb;
+    int line = 0;
+    while (std::getline(a, la) && std::getline(b, lb) && la == lb) ++line;
+    problem = options.restart + " belongs to a different scene (after --set overrides): line " +
+              std::to_string(line + 1) + " of the scene as run was\n  " + la + "\nand is now\n  " + lb;
+    return false;
+  }
+  restore_checkpoint(*scene.simulation, options.restart);
+  return true;
+}
+
 int run_command(const RunOptions& options) {
   Registry registry = Registry::with_builtins();
   PluginLoader plugins;
   Scene scene;
+  const bool restarting = !options.restart.empty();
+  fs::path dir = options.output_directory.empty()
+                     ? fs::path(fs::path(options.scene).stem().string() + "_results")
+                     : fs::path(options.output_directory);
   try {
     scene = build(options, registry, plugins);
+    std::string problem;
+    if (restarting) {
+      if (options.output_directory.empty()) dir = fs::path(options.restart).parent_path();
+      if (dir.empty()) dir = ".";
+      if (!restore(options, scene, problem)) return input_error(problem);
+    }
   } catch (const InputError& e) {
     return input_error(e.what());
+  } catch (const RunError& e) {  // an unreadable checkpoint
+    return input_error(e.what());
   }
-  const fs::path dir = options.output_directory.empty()
-                           ? fs::path(fs::path(options.scene).stem().string() + "_results")
-                           : fs::path(options.output_directory);
   std::string problem;
-  if (!prepare_output_directory(dir, options.overwrite, problem)) return input_error(problem);
+  if (!restarting && !prepare_output_directory(dir, options.overwrite, problem)) return input_error(problem);
 
   std::unique_ptr<tbb::global_control> threads;
   if (options.threads > 0)
@@ -112,18 +150,35 @@ int run_command(const RunOptions& options) {
   const int used_threads = static_cast<int>(
       tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
   const std::string summary = describe(scene);
-  {
+  if (!restarting) {
     std::ofstream(dir / "scene.xml") << scene.text;
     std::ofstream info(dir / "run_info.txt");
     info << "periporo " << version() << "\n" << summary << "threads    " << used_threads << "\n";
+  } else {
+    std::ofstream(dir / "run_info.txt", std::ios::app)
+        << "restarted  from " << options.restart << " at step " << scene.simulation->model.step << "\n";
   }
   if (!options.quiet) std::cout << summary << "threads    " << used_threads << "\noutput     " << dir.string() << "\n";
 
   Simulation& sim = *scene.simulation;
   ProgressLine progress(!options.quiet && isatty(STDERR_FILENO));
   const auto start = std::chrono::steady_clock::now();
+  RunControl control;
+  control.scene_text = scene.text;
+  control.stop_signal = &stop_signal;
+  control.resume = restarting;
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  // Test hook: PERIPORO_TEST_STOP_AFTER_STEPS=N sends SIGTERM to this process after step N,
+  // so that tests interrupt a run at a known step through the real signal path.
+  const char* stop_after = std::getenv("PERIPORO_TEST_STOP_AFTER_STEPS");
+  const long stop_step = stop_after ? std::atol(stop_after) : -1;
+  int stopped = 0;
   try {
-    sim.run(dir, [&](const Progress& p) { progress.update(p); });
+    stopped = sim.run(dir, [&](const Progress& p) {
+      progress.update(p);
+      if (p.step == stop_step) std::raise(SIGTERM);
+    }, control);
   } catch (const RunError& e) {
     progress.finish();
     std::cerr << "periporo: run failed: " << e.what() << "\n";
@@ -134,6 +189,12 @@ int run_command(const RunOptions& options) {
     return 1;
   }
   progress.finish();
+  if (stopped) {
+    std::cerr << "periporo: stopped by signal " << stopped << " at step " << sim.model.step << " (t = "
+              << sim.model.time << " s); checkpoint " << (dir / sim.checkpoint.file).string()
+              << " written; continue with --restart\n";
+    return 128 + stopped;
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double bond_steps = double(sim.model.bonds.bond_count()) * double(std::max(1L, sim.total_steps()));
   char line[256];

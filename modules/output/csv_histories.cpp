@@ -3,6 +3,7 @@
 #include <fstream>
 #include <iomanip>
 
+#include "modules/output/resume_files.hpp"
 #include "periporo/base/registry.hpp"
 #include "periporo/interfaces/output.hpp"
 #include "periporo/simulation/model.hpp"
@@ -13,6 +14,14 @@ namespace {
 
 class CsvFile {
  public:
+  // Continues an existing file: keeps its rows up to `step`, appends after them.
+  void resume(const std::filesystem::path& path, long step) {
+    truncate_csv_after_step(path, step);
+    path_ = path;
+    out_.open(path, std::ios::app);
+    if (!out_) throw RunError("cannot append to " + path.string());
+    out_ << std::setprecision(12);
+  }
   void open(const std::filesystem::path& path, const std::string& header) {
     if (std::filesystem::exists(path))
       throw RunError("refusing to overwrite " + path.string() + " (two outputs share a file name?)");
@@ -50,14 +59,19 @@ class RegionHistory final : public Output {
     points_ = context.region(parameters_).points;
     dimension_ = context.model().dimension;
   }
+  std::string file_name() const {
+    return parameters_.has("file") ? parameters_.string("file") : parameters_.string("region") + "_history.csv";
+  }
   void open(const std::filesystem::path& directory) override {
-    const std::string file = parameters_.has("file") ? parameters_.string("file")
-                                                     : parameters_.string("region") + "_history.csv";
+    const std::string file = file_name();
     const char* axes = "xyz";
     std::string header = "step,time";
     for (int d = 0; d < dimension_; ++d) header += std::string(",mean_u") + axes[d];
     for (int d = 0; d < dimension_; ++d) header += std::string(",reaction_") + axes[d];
     csv_.open(directory / file, header);
+  }
+  void resume(const std::filesystem::path& directory, const Model& m) override {
+    csv_.resume(directory / file_name(), m.step);
   }
   void write(const Model& m) override {
     Vec3 mean = Vec3::Zero();
@@ -94,6 +108,9 @@ class EnergyHistory final : public Output {
   void open(const std::filesystem::path& directory) override {
     csv_.open(directory / file_,
               "step,time,kinetic,stored,stabilization,external_work,balance");
+  }
+  void resume(const std::filesystem::path& directory, const Model& m) override {
+    csv_.resume(directory / file_, m.step);
   }
   void write(const Model& m) override {
     const double kinetic = m.kinetic_energy(), stored = m.stored_energy();

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "modules/output/point_fields.hpp"
+#include "modules/output/resume_files.hpp"
 #include "periporo/base/registry.hpp"
 #include "periporo/interfaces/output.hpp"
 #include "periporo/simulation/setup_context.hpp"
@@ -58,6 +59,13 @@ class PointTable final : public Output {
     std::filesystem::create_directories(directory_ / name_);
     index_.open(directory_ / (name_ + "_index.csv"));
     index_ << "step,time,file\n" << std::setprecision(17);
+  }
+
+  void resume(const std::filesystem::path& directory, const Model& m) override {
+    directory_ = directory;
+    count_ = static_cast<int>(truncate_csv_after_step(directory_ / (name_ + "_index.csv"), m.step));
+    index_.open(directory_ / (name_ + "_index.csv"), std::ios::app);
+    index_ << std::setprecision(17);
   }
 
   void write(const Model& m) override {

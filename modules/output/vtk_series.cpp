@@ -66,6 +66,21 @@ class VtkSeries final : public Output {
     std::filesystem::create_directories(directory_ / name_);
   }
 
+  // Reloads the collection of the interrupted run, keeping the snapshots up to the
+  // checkpoint time; later snapshot files are overwritten as the run proceeds.
+  void resume(const std::filesystem::path& directory, const Model& m) override {
+    directory_ = directory;
+    std::ifstream in(directory_ / (name_ + ".pvd"));
+    if (!in) throw RunError("restart: cannot read " + (directory_ / (name_ + ".pvd")).string());
+    for (std::string line; std::getline(in, line);) {
+      const auto t = line.find("timestep=\""), f = line.find("file=\"");
+      if (t == std::string::npos || f == std::string::npos) continue;
+      const double time = std::stod(line.substr(t + 10));
+      const std::string file = line.substr(f + 6, line.find('"', f + 6) - f - 6);
+      if (time <= m.time) entries_.push_back({time, file});
+    }
+  }
+
   void write(const Model& m) override {
     std::ostringstream file;
     file << name_ << "_" << std::setw(6) << std::setfill('0') << entries_.size() << ".vtu";

@@ -29,3 +29,7 @@ periporo_cli_test("xml reference is current" 0 ".*" -- @DIFF@ ${PROJECT_SOURCE_D
 add_test(NAME "cli: out-of-tree plugin via find_package(periporo)"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties("cli: out-of-tree plugin via find_package(periporo)" PROPERTIES LABELS cli)
+
+add_test(NAME "cli: SIGTERM, checkpoint, restart and crash during a checkpoint"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh $<TARGET_FILE:periporo> ${data}/restartable.xml)
+set_tests_properties("cli: SIGTERM, checkpoint, restart and crash during a checkpoint" PROPERTIES LABELS cli)

@@ -24,6 +24,9 @@ class Output {
   // Creates its files inside the run's output folder.
   virtual void open(const std::filesystem::path& directory) = 0;
   virtual void write(const Model& model) = 0;
+  // Continues the files of an interrupted run in `directory` after a restart at
+  // model.step: keeps what was written up to that step, drops anything later.
+  virtual void resume(const std::filesystem::path& directory, const Model& model) = 0;
   virtual void close() {}
 };
 

@@ -53,6 +53,7 @@ class SceneReader : private ElementReader {
     m.prepare();
     read_integrator(*sim);
     read_outputs(*sim);
+    read_checkpoint(*sim);
     Scene scene;
     scene.title = title_;
     scene.source = doc_.name();
@@ -72,7 +73,7 @@ class SceneReader : private ElementReader {
                                         std::string(root.name()) + ">");
     expect_children(root, {"plugins", "discretization", "influence", "neighbor_search",
                            "stabilization", "materials", "bodies", "regions", "integrator",
-                           "boundary_conditions", "outputs"});
+                           "boundary_conditions", "outputs", "checkpoint"});
     const Parameters p = params(root, scene_schema::root());
     dimension_ = static_cast<int>(p.integer("dimension"));
     title_ = p.has("title") ? p.string("title") : "";
@@ -322,6 +323,18 @@ class SceneReader : private ElementReader {
     for (auto& o : sim.outputs) o.output->bind(context);
   }
 
+  void read_checkpoint(Simulation& sim) {
+    const auto n = doc_.root().child("checkpoint");
+    if (!n) return;
+    expect_children(n, {});
+    const Parameters p = params(n, scene_schema::checkpoint());
+    sim.checkpoint.periodic = true;
+    sim.checkpoint.schedule = Schedule::from(p);
+    sim.checkpoint.file = p.string("file");
+    if (sim.checkpoint.file.find('/') != std::string::npos)
+      p.fail("file", "must be a plain file name (it is written inside the output folder)");
+  }
+
   // A diagnostic exists only if an output asks for one of its fields.
   void create_requested_diagnostics(Simulation& sim) {
     std::vector<std::string> requested;
@@ -387,6 +400,8 @@ std::vector<SceneElementDoc> scene_element_docs() {
       {"circle / sphere", "Shape: disk (2D) or ball (3D).", ball()},
       {"union / difference", "Shape: union of the child shapes; first child minus the others.",
        none()},
+      {"periporo/checkpoint", "Periodic HDF5 checkpoints of the complete state (optional; a run "
+                              "also checkpoints on SIGINT/SIGTERM and when it fails).", checkpoint()},
   };
 }
 

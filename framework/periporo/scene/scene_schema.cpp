@@ -1,5 +1,7 @@
 #include "periporo/scene/scene_schema.hpp"
 
+#include "periporo/base/registry.hpp"
+
 namespace periporo::scene_schema {
 
 ParameterSchema root() {
@@ -86,6 +88,13 @@ ParameterSchema ball() {
   ParameterSchema s;
   s.real_list("centre", "m", "Centre.").length_is_dimension();
   s.real("radius", "m", "Radius.").positive();
+  return s;
+}
+
+ParameterSchema checkpoint() {
+  ParameterSchema s = output_common_schema();
+  s.string("file", "Checkpoint file in the output folder (replaced atomically each time).")
+      .default_value("checkpoint.h5");
   return s;
 }
 

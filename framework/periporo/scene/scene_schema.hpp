@@ -15,6 +15,7 @@ ParameterSchema region();
 ParameterSchema box();
 ParameterSchema polygon();
 ParameterSchema ball();
+ParameterSchema checkpoint();
 ParameterSchema none();  // for <union>, <difference> and section elements
 
 }  // namespace periporo::scene_schema

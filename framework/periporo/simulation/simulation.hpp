@@ -22,6 +22,20 @@ struct ScheduledOutput {
   Schedule schedule;
 };
 
+// Periodic checkpoints, from the scene's <checkpoint> element.
+struct CheckpointSettings {
+  bool periodic = false;
+  Schedule schedule;
+  std::string file = "checkpoint.h5";  // inside the output folder
+};
+
+// How a run is driven from outside: interruption and restart.
+struct RunControl {
+  std::string scene_text;            // recorded in every checkpoint
+  const volatile int* stop_signal = nullptr;  // non-zero: checkpoint and stop (signal number)
+  bool resume = false;               // the model was restored: outputs continue their files
+};
+
 struct Progress {
   long step = 0;
   long total_steps = 0;
@@ -38,11 +52,13 @@ class Simulation {
   std::string time_step_origin;  // "scene" or "estimate x safety"
   std::vector<ScheduledOutput> outputs;
   std::vector<std::unique_ptr<Diagnostic>> diagnostics;  // only those an output asked for
+  CheckpointSettings checkpoint;
 
   long total_steps() const;
   // Opens the outputs in `directory` (which must exist), runs to end_time, closes them.
-  void run(const std::filesystem::path& directory,
-           const std::function<void(const Progress&)>& progress = {});
+  // Returns 0, or the number of the signal that stopped the run (after a checkpoint).
+  int run(const std::filesystem::path& directory,
+          const std::function<void(const Progress&)>& progress = {}, const RunControl& control = {});
 
  private:
   void write_due_outputs(bool final_step);

@@ -1,0 +1,156 @@
+#include "periporo/checkpoint/checkpoint.hpp"
+
+#include <hdf5.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <vector>
+
+#include "periporo/base/error.hpp"
+#include "periporo/base/version.hpp"
+#include "periporo/simulation/simulation.hpp"
+
+namespace periporo {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Closes an HDF5 handle when it goes out of scope.
+class Handle {
+ public:
+  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  ~Handle() {
+    if (id_ >= 0) close_(id_);
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  hid_t get() const { return id_; }
+  bool ok() const { return id_ >= 0; }
+
+ private:
+  hid_t id_;
+  herr_t (*close_)(hid_t);
+};
+
+void check(herr_t status, const std::string& what) {
+  if (status < 0) throw RunError("checkpoint: HDF5 failed to " + what);
+}
+
+void write_doubles(hid_t file, const std::string& name, const double* data, std::size_t n) {
+  const hsize_t dims[1] = {static_cast<hsize_t>(n)};
+  Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);
+  Handle set(H5Dcreate2(file, name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+             H5Dclose);
+  if (!set.ok()) throw RunError("checkpoint: cannot create dataset " + name);
+  if (n > 0) check(H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
+}
+
+std::vector<double> read_doubles(hid_t file, const std::string& name, const fs::path& path) {
+  Handle set(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!set.ok()) throw InputError(path.string() + ": checkpoint lacks dataset '" + name + "'");
+  Handle space(H5Dget_space(set.get()), H5Sclose);
+  const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+  std::vector<double> out(static_cast<std::size_t>(n));
+  if (n > 0) check(H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read " + name);
+  return out;
+}
+
+void write_string(hid_t file, const std::string& name, const std::string& value) {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  check(H5Tset_size(type.get(), value.empty() ? 1 : value.size()), "size a string");
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle attribute(H5Acreate2(file, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  check(H5Awrite(attribute.get(), type.get(), value.empty() ? "" : value.data()), "write " + name);
+}
+
+std::string read_string(hid_t file, const std::string& name, const fs::path& path) {
+  Handle attribute(H5Aopen(file, name.c_str(), H5P_DEFAULT), H5Aclose);
+  if (!attribute.ok()) throw InputError(path.string() + ": checkpoint lacks '" + name + "'");
+  Handle type(H5Aget_type(attribute.get()), H5Tclose);
+  std::string value(H5Tget_size(type.get()), '\0');
+  check(H5Aread(attribute.get(), type.get(), value.data()), "read " + name);
+  while (!value.empty() && value.back() == '\0') value.pop_back();
+  return value;
+}
+
+void write_number(hid_t file, const std::string& name, double value) { write_doubles(file, name, &value, 1); }
+
+// Every per-point array of the model that the step reads, by name.
+template <class Visit>
+void for_each_array(Model& m, Visit&& visit) {
+  auto tensors = [](std::vector<Mat3>& v) { return std::pair<double*, std::size_t>(v.data()->data(), 9 * v.size()); };
+  visit("displacement", m.displacement.data(), m.displacement.size());
+  visit("velocity", m.velocity.data(), m.velocity.size());
+  visit("acceleration", m.acceleration.data(), m.acceleration.size());
+  visit("position", m.position.data(), m.position.size());
+  visit("force_density", m.force_density.data(), m.force_density.size());
+  visit("body_force", m.body_force.data(), m.body_force.size());
+  for (auto [name, field] : {std::pair<const char*, std::vector<Mat3>*>{"deformation_gradient", &m.deformation_gradient},
+                             {"previous_deformation_gradient", &m.previous_deformation_gradient},
+                             {"piola_stress", &m.piola_stress}}) {
+    auto [data, n] = tensors(*field);
+    visit(name, data, n);
+  }
+  for (std::size_t k = 0; k < m.materials.size(); ++k)
+    visit("material_state_" + std::to_string(k), m.materials[k].state.data(), m.materials[k].state.size());
+}
+
+}  // namespace
+
+void write_checkpoint(const Simulation& simulation, const std::string& scene_text, const fs::path& file) {
+  Model& m = const_cast<Model&>(simulation.model);  // read only; for_each_array serves both ways
+  const fs::path tmp = file.string() + ".tmp";
+  {
+    Handle h5(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+    if (!h5.ok()) throw RunError("checkpoint: cannot create " + tmp.string());
+    write_string(h5.get(), "version", version());
+    write_string(h5.get(), "scene", scene_text);
+    write_number(h5.get(), "step", static_cast<double>(m.step));
+    write_number(h5.get(), "time", m.time);
+    write_number(h5.get(), "external_work", m.energy.external_work);
+    write_doubles(h5.get(), "previous_external_force", m.energy.previous_external_force.data(),
+                  m.energy.previous_external_force.size());
+    write_doubles(h5.get(), "damping_force", m.damping_force.data(), m.damping_force.size());
+    for_each_array(m, [&](const std::string& name, double* data, std::size_t n) { write_doubles(h5.get(), name, data, n); });
+    check(H5Fflush(h5.get(), H5F_SCOPE_GLOBAL), "flush");
+  }
+  // For the crash test: die between writing and renaming, as a killed process would.
+  if (std::getenv("PERIPORO_TEST_KILL_BEFORE_RENAME")) std::raise(SIGKILL);
+  std::error_code ec;
+  fs::rename(tmp, file, ec);
+  if (ec) throw RunError("checkpoint: cannot rename " + tmp.string() + " to " + file.string() + ": " + ec.message());
+}
+
+CheckpointInfo read_checkpoint_info(const fs::path& file) {
+  if (!fs::is_regular_file(file)) throw InputError(file.string() + ": no such checkpoint file");
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by us, not printed by HDF5
+  Handle h5(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!h5.ok()) throw InputError(file.string() + ": not a readable HDF5 checkpoint");
+  CheckpointInfo info;
+  info.version = read_string(h5.get(), "version", file);
+  info.scene = read_string(h5.get(), "scene", file);
+  info.step = static_cast<long>(read_doubles(h5.get(), "step", file).at(0));
+  info.time = read_doubles(h5.get(), "time", file).at(0);
+  return info;
+}
+
+void restore_checkpoint(Simulation& simulation, const fs::path& file) {
+  const CheckpointInfo info = read_checkpoint_info(file);
+  Handle h5(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  Model& m = simulation.model;
+  for_each_array(m, [&](const std::string& name, double* data, std::size_t n) {
+    const std::vector<double> values = read_doubles(h5.get(), name, file);
+    if (values.size() != n)
+      throw InputError(file.string() + ": dataset '" + name + "' has " + std::to_string(values.size()) +
+                       " values, the scene needs " + std::to_string(n));
+    std::copy(values.begin(), values.end(), data);
+  });
+  m.energy.external_work = read_doubles(h5.get(), "external_work", file).at(0);
+  m.energy.previous_external_force = read_doubles(h5.get(), "previous_external_force", file);
+  m.damping_force = read_doubles(h5.get(), "damping_force", file);
+  m.step = info.step;
+  m.time = info.time;
+}
+
+}  // namespace periporo
