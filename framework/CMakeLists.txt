@@ -20,6 +20,7 @@ add_library(periporo_core SHARED
   periporo/simulation/model.cpp
   periporo/simulation/setup_context.cpp
   periporo/simulation/simulation.cpp
+  periporo/simulation/step_snapshot.cpp
   periporo/scene/xml_document.cpp
   periporo/scene/scene_schema.cpp
   periporo/scene/element_reader.cpp

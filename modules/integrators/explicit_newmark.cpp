@@ -12,6 +12,7 @@
 #include "periporo/base/registry.hpp"
 #include "periporo/interfaces/integrator.hpp"
 #include "periporo/simulation/model.hpp"
+#include "periporo/simulation/step_snapshot.hpp"
 
 namespace periporo {
 namespace {
@@ -19,7 +20,7 @@ namespace {
 class ExplicitNewmark final : public Integrator {
  public:
   explicit ExplicitNewmark(const Parameters& p)
-      : damping_(p.string("damping")), alpha_(p.real("damping_coefficient")) {
+      : damping_(p.string("damping")), alpha_(p.real("damping_coefficient")), max_speed_(p.real("max_speed")) {
     if (damping_ != "none" && alpha_ == 0)
       p.fail("damping_coefficient", "must be positive when damping = " + damping_);
   }
@@ -30,6 +31,10 @@ class ExplicitNewmark final : public Integrator {
              "sign(v) (alpha dimensionless, 0.7-0.8 typical, quasi-static only).")
         .default_value("none");
     s.real("damping_coefficient", "1/s or -", "alpha of the chosen damping.")
+        .non_negative()
+        .default_value("0");
+    s.real("max_speed", "m/s", "A point faster than this stops the run as unstable (0: no bound; "
+                               "non-finite velocities always stop it).")
         .non_negative()
         .default_value("0");
     return s;
@@ -43,37 +48,42 @@ class ExplicitNewmark final : public Integrator {
     m.compute_internal_force(0.0);
     m.compute_body_force(m.time);
     m.assemble_acceleration(m.time);
+    check_motion(m, max_speed_);
     if (m.energy.enabled) m.energy.previous_external_force = external_force(m);
   }
 
   void step(Model& m, double dt) override {
-    // The state at the start of the step, restored if the step fails (the run then
-    // stops with its last good state). F at the start is kept by the model itself.
-    u_start_ = m.displacement;
-    v_start_ = m.velocity;
+    // The state at the start of the step, restored if the step fails: the run then stops
+    // with its last good state.
+    start_.save(m);
+    try {
+      advance(m, dt);
+    } catch (const RunError&) {
+      start_.restore(m);
+      throw;
+    }
+  }
+
+ private:
+  void advance(Model& m, double dt) {
     half_kick_and_drift(m, dt);
     const double t = m.time + dt;
     for (const auto& bc : m.boundaries)
       if (bc->prescribes_motion()) bc->impose_motion(m, t);
     m.update_positions();
-    try {
-      m.compute_internal_force(dt);
-    } catch (const RunError&) {
-      restore_start(m);
-      throw;
-    }
+    m.compute_internal_force(dt);
     m.compute_body_force(t);
     if (damping_ == "local") add_local_damping(m);
     m.assemble_acceleration(t);
     second_half_kick(m, dt);
     for (const auto& bc : m.boundaries)
       if (bc->prescribes_motion()) bc->impose_motion(m, t);
-    if (m.energy.enabled) account_external_work(m, u_start_);
+    check_motion(m, max_speed_);
+    if (m.energy.enabled) account_external_work(m, start_.displacement());
     m.time = t;
     ++m.step;
   }
 
- private:
   // v_{n+1/2} = v_n + dt/2 a_n (times (1 - alpha dt/2) on v_n with mass damping);
   // u_{n+1} = u_n + dt v_{n+1/2}.
   void half_kick_and_drift(Model& m, double dt) const {
@@ -126,16 +136,10 @@ class ExplicitNewmark final : public Integrator {
     m.energy.previous_external_force = std::move(f);
   }
 
-  void restore_start(Model& m) const {
-    m.displacement = u_start_;
-    m.velocity = v_start_;
-    m.update_positions();
-    std::swap(m.deformation_gradient, m.previous_deformation_gradient);
-  }
-
   std::string damping_;
   double alpha_;
-  std::vector<double> u_start_, v_start_;
+  double max_speed_;
+  StepSnapshot start_;
 };
 
 const BuiltinRegistration registration([](Registry& r) {

@@ -33,3 +33,7 @@ set_tests_properties("cli: out-of-tree plugin via find_package(periporo)" PROPER
 add_test(NAME "cli: SIGTERM, checkpoint, restart and crash during a checkpoint"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh $<TARGET_FILE:periporo> ${data}/restartable.xml)
 set_tests_properties("cli: SIGTERM, checkpoint, restart and crash during a checkpoint" PROPERTIES LABELS cli)
+
+add_test(NAME "cli: each instability stops the run with its last good state"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/instability.sh $<TARGET_FILE:periporo> ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: each instability stops the run with its last good state" PROPERTIES LABELS cli)

@@ -69,8 +69,11 @@ template <int D>
   msg << "during step " << m.step + 1 << " (from t = " << m.time << " s): point " << i
       << " at reference (";
   for (int d = 0; d < D; ++d) msg << (d ? ", " : "") << m.reference_position[D * i + d];
-  msg << ") has J = det F = " << m.deformation_gradient[i].determinant()
-      << " (must be positive and finite): the body inverted or the run went unstable";
+  if (!m.deformation_gradient[i].allFinite())
+    msg << ") has a non-finite deformation gradient F: the run went unstable";
+  else
+    msg << ") has J = det F = " << m.deformation_gradient[i].determinant()
+        << " (must be positive and finite): the body inverted or the run went unstable";
   throw RunError(msg.str());
 }
 

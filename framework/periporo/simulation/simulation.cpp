@@ -41,13 +41,30 @@ int Simulation::run(const std::filesystem::path& directory,
       t += time_step;
     }
     for (auto& o : outputs) o.output->resume(directory, model);
-  } else {
+  }
+  const auto save = [&] { write_checkpoint(*this, control.scene_text, directory / checkpoint.file); };
+  // On a failure the model holds its last good state: write it everywhere, then stop.
+  const auto stop_with_last_good_state = [&](const RunError& e) {
+    for (auto& d : diagnostics) d->update(model);
+    for (auto& o : outputs) o.output->write(model);
+    for (auto& o : outputs) o.output->close();
+    save();
+    std::ostringstream msg;
+    msg << e.what() << "\ntime step " << time_step << " s [" << time_step_origin
+        << "]\nthe last good state (step " << model.step << ", t = " << model.time
+        << " s) was written to every output and to " << checkpoint.file;
+    throw RunError(msg.str());
+  };
+  if (!control.resume) {
     for (auto& o : outputs) o.output->open(directory);
-    integrator->initialize(model);
+    try {
+      integrator->initialize(model);
+    } catch (const RunError& e) {
+      stop_with_last_good_state(e);
+    }
     write_due_outputs(steps == 0);
     if (checkpoint.periodic) checkpoints.due(model.step, model.time, time_step);
   }
-  const auto save = [&] { write_checkpoint(*this, control.scene_text, directory / checkpoint.file); };
   for (long n = model.step; n < steps; ++n) {
     if (control.stop_signal && *control.stop_signal) {
       save();
@@ -58,16 +75,7 @@ int Simulation::run(const std::filesystem::path& directory,
     try {
       integrator->step(model, time_step);
     } catch (const RunError& e) {
-      // The integrator left the model at the start of the failed step: write it.
-      for (auto& d : diagnostics) d->update(model);
-      for (auto& o : outputs) o.output->write(model);
-      for (auto& o : outputs) o.output->close();
-      save();
-      std::ostringstream msg;
-      msg << e.what() << "\ntime step " << time_step << " s [" << time_step_origin
-          << "]\nthe last good state (step " << model.step << ", t = " << model.time
-          << " s) was written to every output and to " << checkpoint.file;
-      throw RunError(msg.str());
+      stop_with_last_good_state(e);  // the integrator left the model at the start of the step
     }
     const bool last = n + 1 == steps;
     // The final write happens once: write_due_outputs writes when due or final.

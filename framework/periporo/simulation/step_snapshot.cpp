@@ -1,0 +1,82 @@
+#include "periporo/simulation/step_snapshot.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <sstream>
+
+#include "periporo/base/error.hpp"
+#include "periporo/base/parallel.hpp"
+
+namespace periporo {
+
+void StepSnapshot::save(const Model& m) {
+  displacement_ = m.displacement;
+  velocity_ = m.velocity;
+  acceleration_ = m.acceleration;
+  force_density_ = m.force_density;
+  body_force_ = m.body_force;
+  damping_force_ = m.damping_force;
+  deformation_gradient_ = m.deformation_gradient;
+  previous_deformation_gradient_ = m.previous_deformation_gradient;
+  piola_stress_ = m.piola_stress;
+  material_states_.resize(m.materials.size());
+  for (std::size_t k = 0; k < m.materials.size(); ++k) material_states_[k] = m.materials[k].state;
+  energy_ = m.energy;
+  time_ = m.time;
+  step_ = m.step;
+}
+
+void StepSnapshot::restore(Model& m) const {
+  m.displacement = displacement_;
+  m.velocity = velocity_;
+  m.acceleration = acceleration_;
+  m.force_density = force_density_;
+  m.body_force = body_force_;
+  m.damping_force = damping_force_;
+  m.deformation_gradient = deformation_gradient_;
+  m.previous_deformation_gradient = previous_deformation_gradient_;
+  m.piola_stress = piola_stress_;
+  for (std::size_t k = 0; k < m.materials.size(); ++k) m.materials[k].state = material_states_[k];
+  m.energy = energy_;
+  m.time = time_;
+  m.step = step_;
+  m.update_positions();
+}
+
+void check_motion(const Model& m, double max_speed) {
+  const Size D = static_cast<Size>(m.dimension), n = m.point_count();
+  std::atomic<Size> first{n};
+  parallel_for_chunks(n, [&](Size begin, Size end) {
+    for (Size i = begin; i < end; ++i) {
+      double v2 = 0;
+      bool finite = true;
+      for (Size d = D * i; d < D * (i + 1); ++d) {
+        v2 += m.velocity[d] * m.velocity[d];
+        finite = finite && std::isfinite(m.velocity[d]) && std::isfinite(m.acceleration[d]);
+      }
+      if (!finite || (max_speed > 0 && v2 > max_speed * max_speed)) {
+        Size seen = first.load();
+        while (i < seen && !first.compare_exchange_weak(seen, i)) {
+        }
+      }
+    }
+  });
+  if (first.load() == n) return;
+  const Index i = static_cast<Index>(first.load());
+  const Vec3 X = m.point_vector(m.reference_position, i), v = m.point_vector(m.velocity, i);
+  const Vec3 a = m.point_vector(m.acceleration, i);
+  std::ostringstream msg;
+  msg << "during step " << m.step + 1 << " (from t = " << m.time << " s): point " << i << " at reference ("
+      << X[0] << ", " << X[1];
+  if (m.dimension == 3) msg << ", " << X[2];
+  msg << ") ";
+  if (!(v.allFinite() && a.allFinite()))
+    msg << "has a non-finite velocity or acceleration (v = " << v.transpose() << ", a = " << a.transpose()
+        << "): the run went unstable";
+  else
+    msg << "moves at " << v.norm() << " m/s, above the bound max_speed = " << max_speed
+        << " m/s of the integrator: the run went unstable (or raise the bound)";
+  throw RunError(msg.str());
+}
+
+}  // namespace periporo
