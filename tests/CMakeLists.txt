@@ -12,12 +12,18 @@ target_compile_definitions(periporo_test_support PUBLIC
   PERIPORO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 periporo_target_options(periporo_test_support)
 
+# A plugin with a wrong ABI version, for the loader's refusal test.
+add_library(periporo_wrong_abi MODULE support/wrong_abi_plugin.cpp)
+set_target_properties(periporo_wrong_abi PROPERTIES PREFIX "lib" OUTPUT_NAME "periporo_wrong_abi"
+                      LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/test-plugins")
+target_compile_definitions(periporo_test_support PUBLIC PERIPORO_TEST_WRONG_ABI_DIR="${PROJECT_BINARY_DIR}/test-plugins")
+
 # One executable per test folder; every TEST_CASE becomes a ctest test with the folder
 # as its label (ctest -L unit, -L verification, -L regression).
 function(periporo_test_suite label)
   add_executable(test_${label} ${ARGN})
   target_link_libraries(test_${label} PRIVATE periporo_test_support periporo_modules)
-  add_dependencies(test_${label} periporo_elastic periporo_drucker_prager)
+  add_dependencies(test_${label} periporo_elastic periporo_drucker_prager periporo_wrong_abi)
   periporo_target_options(test_${label})
   catch_discover_tests(test_${label} TEST_PREFIX "${label}: " PROPERTIES LABELS ${label})
 endfunction()

@@ -47,3 +47,10 @@ TEST_CASE("a library that is not a periporo plugin is refused") {
   CHECK_THROWS_WITH(loader.load("../elastic", registry, {"scene.xml", 3, "plugin"}),
                     Contains("must be a plain name"));
 }
+
+TEST_CASE("a plugin built for another ABI version is refused") {
+  Registry registry;
+  PluginLoader loader({PERIPORO_TEST_WRONG_ABI_DIR});
+  CHECK_THROWS_WITH(loader.load("wrong_abi", registry, {"scene.xml", 3, "plugin"}),
+                    Contains("was built for plugin ABI version 999") && Contains("rebuild the plugin"));
+}
