@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  g++ cmake make
+  g++ cmake make clang libclang-rt-14-dev
   libeigen3-dev libboost-dev libtbb-dev libpugixml-dev libnanoflann-dev
   libhdf5-dev libvtk9-dev catch2
   python3 python3-numpy python3-matplotlib

@@ -156,3 +156,9 @@ TEST_CASE("a pressure region deeper than its layer thickness is refused") {
                                 Contains("set layer_thickness = 0.3"));
   CHECK(error_of(replaced(xml, "normal=\"1 0\"", "normal=\"1 0\" layer_thickness=\"0.3\"")) == "(no error)");
 }
+
+TEST_CASE("a lattice beyond the size limits is refused before it is built") {
+  CHECK_THAT(error_of(testing::block_scene(2, {{"spacing", "1e-7"}})),
+             Contains("test.xml:8: <bodies>") && Contains("more than the limit of 5e+07 points: check the spacing"));
+  CHECK_THAT(error_of(testing::block_scene(3, {{"ratio", "900"}})), Contains("bonds: check the horizon ratio"));
+}

@@ -34,8 +34,9 @@ Vec3 to_point(const std::vector<double>& v) {
 // Reads one scene; each read_* step validates its elements as it goes.
 class SceneReader : private ElementReader {
  public:
-  SceneReader(XmlDocument& doc, Registry& registry, PluginLoader& plugins, fs::path base)
-      : ElementReader(doc), registry_(registry), plugins_(plugins), base_(std::move(base)) {}
+  SceneReader(XmlDocument& doc, Registry& registry, PluginLoader& plugins, fs::path base,
+              const SceneOptions& options)
+      : ElementReader(doc), registry_(registry), plugins_(plugins), base_(std::move(base)), options_(options) {}
 
   Scene read() {
     read_root();
@@ -204,6 +205,7 @@ class SceneReader : private ElementReader {
     if (bodies_.empty()) throw InputError(where(section), "no <body> defined");
     std::vector<const Shape*> shapes;
     for (const auto& b : bodies_) shapes.push_back(b.get());
+    check_size(section, shapes, m);
     const LatticePoints lattice = generate_lattice(lattice_, shapes);
     std::vector<bool> used(bodies_.size(), false);
     for (int b : lattice.body) used[static_cast<std::size_t>(b)] = true;
@@ -221,6 +223,28 @@ class SceneReader : private ElementReader {
       m.volume[i] = cell;
       m.density[i] = m.materials[static_cast<std::size_t>(mat)].density;
       m.materials[static_cast<std::size_t>(mat)].points.push_back(static_cast<Index>(i));
+    }
+  }
+
+  // Refuses lattices beyond the size limits before generating them: the number of cells
+  // of the bounding box bounds the points; the horizon ratio gives the bonds per point.
+  void check_size(const pugi::xml_node& section, const std::vector<const Shape*>& shapes, const Model& m) const {
+    Bounds all;
+    for (const Shape* s : shapes) all.include(s->bounds());
+    double cells = 1;
+    for (int d = 0; d < dimension_; ++d) cells *= std::floor((all.upper[d] - all.lower[d]) / m.spacing) + 1;
+    const double ratio = m.horizon / m.spacing;
+    const double family = dimension_ == 2 ? 3.15 * ratio * ratio : 4.2 * ratio * ratio * ratio;
+    std::ostringstream msg;
+    if (!(cells <= options_.max_points)) {
+      msg << "the bodies span up to " << cells << " lattice cells at spacing " << m.spacing
+          << " m, more than the limit of " << options_.max_points << " points: check the spacing";
+      throw InputError(where(section), msg.str());
+    }
+    if (!(cells * family <= options_.max_bonds)) {
+      msg << "up to " << cells << " points with about " << family << " bonds each exceed the limit of "
+          << options_.max_bonds << " bonds: check the horizon ratio and the spacing";
+      throw InputError(where(section), msg.str());
     }
   }
 
@@ -354,6 +378,7 @@ class SceneReader : private ElementReader {
   Registry& registry_;
   PluginLoader& plugins_;
   fs::path base_;
+  const SceneOptions& options_;
   std::string title_;
   LatticeSpec lattice_;
   PartialVolume partial_volume_ = PartialVolume::linear;
@@ -365,7 +390,7 @@ class SceneReader : private ElementReader {
 Scene build(XmlDocument doc, Registry& registry, PluginLoader& plugins,
             const SceneOptions& options, const fs::path& base) {
   for (const auto& o : options.overrides) doc.apply_override(o);
-  return SceneReader(doc, registry, plugins, base).read();
+  return SceneReader(doc, registry, plugins, base, options).read();
 }
 
 }  // namespace

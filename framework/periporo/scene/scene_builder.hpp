@@ -18,6 +18,10 @@ class PluginLoader;
 
 struct SceneOptions {
   std::vector<std::string> overrides;  // "--set PATH.ATTRIBUTE=VALUE" assignments
+  // Size limits, checked before anything large is allocated: a scene beyond them is an
+  // input error (a typo in the spacing should not exhaust the machine's memory).
+  double max_points = 5e7;
+  double max_bonds = 5e9;
 };
 
 struct Scene {
