@@ -8,7 +8,6 @@ add_dependencies(fuzz_scene periporo_elastic periporo_drucker_prager)
 periporo_target_options(fuzz_scene)
 
 # The committed seed corpus, run once (no mutation) as a test.
-enable_testing()
 add_test(NAME "fuzz: scene parser on its seed corpus"
          COMMAND fuzz_scene -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 set_tests_properties("fuzz: scene parser on its seed corpus" PROPERTIES LABELS fuzz)
