@@ -114,3 +114,31 @@ std::vector<std::string> core_point_field_names() {
 }
 
 }  // namespace periporo
+
+namespace periporo {
+
+std::vector<std::string> resolve_field_names(const Model& model, const std::vector<std::string>& requested,
+                                             const Parameters& output_parameters) {
+  std::vector<std::string> names;
+  auto add = [&](const std::string& n) {
+    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+  };
+  for (const auto& r : requested) {
+    if (r != "material_fields") {
+      add(r);
+      continue;
+    }
+    for (const auto& mat : model.materials)
+      for (const auto& f : mat.model->output_fields()) add(f.name);
+  }
+  const auto fields = available_point_fields(model);
+  for (const auto& n : names) {
+    if (std::any_of(fields.begin(), fields.end(), [&](const PointField& f) { return f.name == n; })) continue;
+    std::string list;
+    for (const auto& f : fields) list += (list.empty() ? "" : ", ") + f.name;
+    output_parameters.fail("fields", "unknown field '" + n + "'; available: " + list);
+  }
+  return names;
+}
+
+}  // namespace periporo

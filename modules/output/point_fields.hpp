@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "periporo/base/parameters.hpp"
 #include "periporo/simulation/model.hpp"
 
 namespace periporo {
@@ -20,5 +21,10 @@ struct PointField {
 // Every field the writers know, including the extra fields of modules.
 std::vector<PointField> available_point_fields(const Model& model);
 std::vector<std::string> core_point_field_names();
+
+// The field names an output asked for, with `material_fields` replaced by every material
+// output field; an unknown name is an input error at the output's `fields` attribute.
+std::vector<std::string> resolve_field_names(const Model& model, const std::vector<std::string>& requested,
+                                             const Parameters& output_parameters);
 
 }  // namespace periporo

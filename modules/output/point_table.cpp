@@ -35,23 +35,7 @@ class PointTable final : public Output {
   std::vector<std::string> requested_fields() const override { return requested_; }
 
   void bind(const SetupContext& context) override {
-    const Model& m = context.model();
-    std::vector<std::string> expanded;
-    for (const auto& r : requested_) {
-      if (r != "material_fields") {
-        expanded.push_back(r);
-        continue;
-      }
-      for (const auto& mat : m.materials)
-        for (const auto& f : mat.model->output_fields())
-          if (std::find(expanded.begin(), expanded.end(), f.name) == expanded.end()) expanded.push_back(f.name);
-    }
-    requested_ = expanded;
-    const auto fields = available_point_fields(m);
-    for (const auto& r : requested_) {
-      if (std::none_of(fields.begin(), fields.end(), [&](const PointField& f) { return f.name == r; }))
-        parameters_.fail("fields", "unknown field '" + r + "'");
-    }
+    requested_ = resolve_field_names(context.model(), requested_, parameters_);
   }
 
   void open(const std::filesystem::path& directory) override {

@@ -47,18 +47,7 @@ class VtkSeries final : public Output {
   std::vector<std::string> requested_fields() const override { return requested_; }
 
   void bind(const SetupContext& context) override {
-    const auto fields = available_point_fields(context.model());
-    expand_material_fields(context.model());
-    for (const auto& r : requested_) {
-      bool found = false;
-      for (const auto& f : fields)
-        if (f.name == r) found = true;
-      if (!found) {
-        std::string list;
-        for (const auto& f : fields) list += (list.empty() ? "" : ", ") + f.name;
-        parameters_.fail("fields", "unknown field '" + r + "'; available: " + list);
-      }
-    }
+    requested_ = resolve_field_names(context.model(), requested_, parameters_);
   }
 
   void open(const std::filesystem::path& directory) override {
@@ -91,16 +80,6 @@ class VtkSeries final : public Output {
   }
 
  private:
-  void expand_material_fields(const Model& m) {
-    auto it = std::find(requested_.begin(), requested_.end(), "material_fields");
-    if (it == requested_.end()) return;
-    requested_.erase(it);
-    for (const auto& mat : m.materials)
-      for (const auto& f : mat.model->output_fields())
-        if (std::find(requested_.begin(), requested_.end(), f.name) == requested_.end())
-          requested_.push_back(f.name);
-  }
-
   void write_grid(const Model& m, const std::filesystem::path& path) const {
     const Size n = m.point_count();
     vtkNew<vtkPoints> points;
