@@ -6,7 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "modules/output/point_fields.hpp"
+#include "modules/output/field_list_output.hpp"
 #include "modules/output/resume_files.hpp"
 #include "periporo/base/registry.hpp"
 #include "periporo/interfaces/output.hpp"
@@ -15,12 +15,9 @@
 namespace periporo {
 namespace {
 
-class PointTable final : public Output {
+class PointTable final : public FieldListOutput {
  public:
-  explicit PointTable(const Parameters& p) : parameters_(p), name_(p.string("name")) {
-    std::stringstream words(p.string("fields"));
-    for (std::string w; words >> w;) requested_.push_back(w);
-  }
+  explicit PointTable(const Parameters& p) : FieldListOutput(p) {}
   static ParameterSchema schema() {
     ParameterSchema s;
     s.string("name", "Base name: NAME_index.csv and NAME/NAME_000000.csv ...").default_value("points");
@@ -30,12 +27,6 @@ class PointTable final : public Output {
   }
   static const char* summary() {
     return "CSV snapshots of point positions and fields, with an index of times (for plots).";
-  }
-
-  std::vector<std::string> requested_fields() const override { return requested_; }
-
-  void bind(const SetupContext& context) override {
-    requested_ = resolve_field_names(context.model(), requested_, parameters_);
   }
 
   void open(const std::filesystem::path& directory) override {
@@ -92,9 +83,6 @@ class PointTable final : public Output {
     return components == 1 ? "" : "_" + std::to_string(c);
   }
 
-  Parameters parameters_;
-  std::string name_;
-  std::vector<std::string> requested_;
   std::filesystem::path directory_;
   std::ofstream index_;
   int count_ = 0;

@@ -15,7 +15,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "modules/output/point_fields.hpp"
+#include "modules/output/field_list_output.hpp"
 #include "periporo/base/registry.hpp"
 #include "periporo/interfaces/output.hpp"
 #include "periporo/simulation/setup_context.hpp"
@@ -23,12 +23,9 @@
 namespace periporo {
 namespace {
 
-class VtkSeries final : public Output {
+class VtkSeries final : public FieldListOutput {
  public:
-  explicit VtkSeries(const Parameters& p) : parameters_(p), name_(p.string("name")) {
-    std::stringstream words(p.string("fields"));
-    for (std::string w; words >> w;) requested_.push_back(w);
-  }
+  explicit VtkSeries(const Parameters& p) : FieldListOutput(p) {}
   static ParameterSchema schema() {
     ParameterSchema s;
     s.string("name", "Base name: NAME.pvd and NAME/NAME_000000.vtu ...").default_value("snapshots");
@@ -42,12 +39,6 @@ class VtkSeries final : public Output {
   }
   static const char* summary() {
     return "VTK .vtu snapshots in the deformed configuration plus a .pvd time series.";
-  }
-
-  std::vector<std::string> requested_fields() const override { return requested_; }
-
-  void bind(const SetupContext& context) override {
-    requested_ = resolve_field_names(context.model(), requested_, parameters_);
   }
 
   void open(const std::filesystem::path& directory) override {
@@ -131,9 +122,6 @@ class VtkSeries final : public Output {
     std::filesystem::rename(tmp, pvd);  // atomic: readers never see a half-written file
   }
 
-  Parameters parameters_;
-  std::string name_;
-  std::vector<std::string> requested_;
   std::filesystem::path directory_;
   std::vector<std::pair<double, std::string>> entries_;
 };
