@@ -10,6 +10,7 @@
 
 #include "examples/shear_bands/band_analysis.hpp"
 #include "periporo/base/registry.hpp"
+#include "periporo/base/temporary_directory.hpp"
 #include "periporo/plugin/plugin_loader.hpp"
 #include "periporo/scene/scene_builder.hpp"
 
@@ -53,10 +54,8 @@ inline RunResult run_example(double spacing, double stabilization, double end_ti
   result.spacing = spacing;
   result.stabilization = stabilization;
   result.points = m.point_count();
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("periporo_shear_bands_" + number(spacing) + "_" + number(stabilization));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const TemporaryDirectory scratch("periporo_shear_bands");
+  const auto& dir = scratch.path();
   const auto start = std::chrono::steady_clock::now();
   sim.run(dir, [&](const Progress& p) {
     if (p.step % 25 != 0 && p.step != p.total_steps) return;
@@ -64,7 +63,6 @@ inline RunResult run_example(double spacing, double stabilization, double end_ti
     result.curve.push_back({u, -m.reaction_force(top).y()});
   });
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::filesystem::remove_all(dir);
   if (analyse_result) {
     const auto it = m.extra_fields.find("second_order_work_nonlocal");
     result.report = analyse(m, result.curve, 1.0, 2.0, it == m.extra_fields.end() ? nullptr : &it->second.values);

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "periporo/base/temporary_directory.hpp"
 #include "periporo/simulation/model.hpp"
 #include "scene_fixture.hpp"
 
@@ -28,10 +29,8 @@ std::vector<double> run(int threads) {
   Scene scene = env.build(testing::block_scene(
       2, {{"spacing", "0.02"}, {"stabilization", "0.5"}, {"jitter", "0.1"}, {"end_time", "0.02"}},
       kLoading));
-  const auto dir = std::filesystem::temp_directory_path() / ("periporo_det_" + std::to_string(threads));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  scene.simulation->run(dir);
+  const TemporaryDirectory dir("periporo_determinism");
+  scene.simulation->run(dir.path());
   REQUIRE(scene.simulation->total_steps() > 20);
   std::vector<double> state = scene.simulation->model.displacement;
   state.insert(state.end(), scene.simulation->model.velocity.begin(), scene.simulation->model.velocity.end());

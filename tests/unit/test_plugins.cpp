@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "periporo/base/temporary_directory.hpp"
 #include "scene_fixture.hpp"
 
 using namespace periporo;
@@ -21,8 +22,8 @@ TEST_CASE("materials come from the elastic plugin, found on the search path") {
 }
 
 TEST_CASE("a plugin missing from the search path is a clear error") {
-  const auto empty = std::filesystem::temp_directory_path() / "periporo_empty_plugin_dir";
-  std::filesystem::create_directories(empty);
+  const TemporaryDirectory scratch("periporo_empty_plugin_dir");
+  const auto& empty = scratch.path();
   Registry registry = Registry::with_builtins();
   PluginLoader loader({empty});
   CHECK_THROWS_WITH(loader.load("elastic", registry, {"scene.xml", 3, "plugin"}),
@@ -35,8 +36,8 @@ TEST_CASE("a plugin missing from the search path is a clear error") {
 }
 
 TEST_CASE("a library that is not a periporo plugin is refused") {
-  const auto dir = std::filesystem::temp_directory_path() / "periporo_fake_plugin_dir";
-  std::filesystem::create_directories(dir);
+  const TemporaryDirectory scratch("periporo_fake_plugin_dir");
+  const auto& dir = scratch.path();
   // libperiporo.so (the core) is a shared library without the plugin entry points.
   std::filesystem::copy_file(std::filesystem::path(PERIPORO_TEST_PLUGIN_DIR).parent_path() / "libperiporo.so",
                              dir / "libperiporo_fake.so", std::filesystem::copy_options::overwrite_existing);
