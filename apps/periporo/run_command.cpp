@@ -70,6 +70,14 @@ bool prepare_output_directory(const fs::path& dir, bool overwrite, std::string& 
                   "--overwrite to delete its contents first";
         return false;
       }
+      // --overwrite deletes only what is recognisably an earlier run's folder, never, say,
+      // a home directory named by mistake.
+      if (!fs::exists(dir / "run_info.txt")) {
+        problem = "output folder " + dir.string() +
+                  " holds files but is not a periporo output folder (no run_info.txt): refusing to "
+                  "delete its contents; choose another folder with -o";
+        return false;
+      }
       for (const auto& entry : fs::directory_iterator(dir)) fs::remove_all(entry.path());
     }
   }

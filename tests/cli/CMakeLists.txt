@@ -20,6 +20,7 @@ periporo_cli_test("missing plugin" 2 "plugin 'elastc' not found" -- check ${data
 periporo_cli_test("missing scene file" 2 "cannot open the scene file" -- check ${data}/does_not_exist.xml)
 periporo_cli_test("bad thread count" 2 "--threads needs a positive integer" -- run ${data}/bad_attribute.xml --threads 0)
 periporo_cli_test("existing output folder is refused" 2 "already holds files" -- run ${PROJECT_SOURCE_DIR}/examples/tutorial/compression_block.xml -o @FULL@)
+periporo_cli_test("--overwrite spares a folder that is not a run's" 2 "not a periporo output folder \\(no run_info.txt\\): refusing" -- run ${PROJECT_SOURCE_DIR}/examples/tutorial/compression_block.xml -o @FULL@ --overwrite)
 periporo_cli_test("unstable run stops with its last good state" 1 "the last good state \\(step [0-9]+, t = " -- run ${PROJECT_SOURCE_DIR}/examples/tutorial/compression_block.xml --set integrator.time_step=0.004 -o @OUT@)
 periporo_cli_test("drive a triaxial path" 0 "^wrote .*out$" -- drive ${PROJECT_SOURCE_DIR}/examples/material_point/triaxial_drucker_prager.xml -o @OUT@)
 periporo_cli_test("drive refuses a bad matching" 2 "bad_matching.xml:8: <material>: attribute 'matching' = \"outer\" is not one of" -- drive ${data}/bad_matching.xml -o @OUT@)
