@@ -46,7 +46,7 @@ if(PERIPORO_FUZZ)
   enable_testing()
   add_subdirectory(tests/fuzz)
 endif()
-if(PERIPORO_BUILD_BENCHMARKS)
+if(PERIPORO_BUILD_BENCHMARKS OR PERIPORO_BUILD_TESTS)  # the tests use the verification problems
   add_subdirectory(benchmarks)
 endif()
 

@@ -17,6 +17,7 @@ add_library(periporo_core SHARED
   periporo/mechanics/deformation_gradient.cpp
   periporo/mechanics/force_state.cpp
   periporo/mechanics/stable_time_step.cpp
+  periporo/simulation/initial_stress.cpp
   periporo/simulation/model.cpp
   periporo/simulation/setup_context.cpp
   periporo/simulation/simulation.cpp

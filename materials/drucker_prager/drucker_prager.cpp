@@ -10,20 +10,26 @@ namespace periporo::drucker_prager {
 
 namespace {
 
-Mat3 load_be(const double* s) {
+// A symmetric tensor stored as xx yy zz xy yz xz from slot `first` on.
+Mat3 load_symmetric(const double* s, Size first) {
+  const double* t = s + first;
   Mat3 b;
-  b << s[be_xx], s[be_xy], s[be_xz], s[be_xy], s[be_yy], s[be_yz], s[be_xz], s[be_yz], s[be_zz];
+  b << t[0], t[3], t[5], t[3], t[1], t[4], t[5], t[4], t[2];
   return b;
 }
 
-void store_be(const Mat3& b, double* s) {
-  s[be_xx] = b(0, 0);
-  s[be_yy] = b(1, 1);
-  s[be_zz] = b(2, 2);
-  s[be_xy] = 0.5 * (b(0, 1) + b(1, 0));
-  s[be_yz] = 0.5 * (b(1, 2) + b(2, 1));
-  s[be_xz] = 0.5 * (b(0, 2) + b(2, 0));
+void store_symmetric(const Mat3& b, double* s, Size first) {
+  double* t = s + first;
+  t[0] = b(0, 0);
+  t[1] = b(1, 1);
+  t[2] = b(2, 2);
+  t[3] = 0.5 * (b(0, 1) + b(1, 0));
+  t[4] = 0.5 * (b(1, 2) + b(2, 1));
+  t[5] = 0.5 * (b(0, 2) + b(2, 0));
 }
+
+Mat3 load_be(const double* s) { return load_symmetric(s, be_xx); }
+void store_be(const Mat3& b, double* s) { store_symmetric(b, s, be_xx); }
 
 PERIPORO_MULTIVERSION void update_batch(const StressUpdate& batch, const Parameters& p) {
   for (Size k = 0; k < batch.count; ++k) {
@@ -44,9 +50,15 @@ PERIPORO_MULTIVERSION void update_batch(const StressUpdate& batch, const Paramet
 }
 
 // sqrt(2/3) |dev E^p| with E^p = ln(C^p)/2, C^p = F^T (b^e)^-1 F: the path-independent
-// equivalent plastic shear strain (numerics.md 3.8).
-double equivalent_plastic_shear_strain(const Mat3& F, const Mat3& be) {
-  const Mat3 Cp = F.transpose() * be.inverse() * F;
+// equivalent plastic shear strain (numerics.md 3.8). Relative to an initial state
+// F^p_0 = (b^e_0)^-1/2: C^p = (b^e_0)^1/2 F^T (b^e)^-1 F (b^e_0)^1/2.
+double equivalent_plastic_shear_strain(const Mat3& F, const Mat3& be, const Mat3& be0) {
+  Mat3 Cp = F.transpose() * be.inverse() * F;
+  if (!be0.isIdentity(0.0)) {
+    Eigen::SelfAdjointEigenSolver<Mat3> initial(be0);
+    const Mat3 root = initial.operatorSqrt();
+    Cp = root * Cp * root;
+  }
   Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (Cp + Cp.transpose()), Eigen::EigenvaluesOnly);
   const Vec3 E = 0.5 * eig.eigenvalues().array().log().matrix();
   return std::sqrt(2.0 / 3.0) * (E - Vec3::Constant(E.mean())).norm();
@@ -65,14 +77,33 @@ std::vector<StateVariable> DruckerPrager::state_layout() const {
   return {{"elastic_left_cauchy_green", 6, "b^e (xx yy zz xy yz xz)"},
           {"softening_variable", 1, "zeta, accumulated plastic multiplier"},
           {"plastic_volumetric_strain", 1, "ln J^p accumulated, positive = dilation"},
-          {"yielded", 1, "1 if the last step was plastic"}};
+          {"yielded", 1, "1 if the last step was plastic"},
+          {"initial_elastic_left_cauchy_green", 6, "b^e_0 of the initial stress (identity if none)"}};
 }
 
 void DruckerPrager::initialize_state(double* state, Size count) const {
   for (Size k = 0; k < count; ++k) {
     double* s = state + k * state_slots;
     s[be_xx] = s[be_yy] = s[be_zz] = 1.0;
+    s[be0_xx] = s[be0_yy] = s[be0_zz] = 1.0;
   }
+}
+
+// numerics.md 5.4: principal elastic log strains eps_A = p0/(3K) + (tau_A - p0)/(2 mu),
+// b^e_0 = sum exp(2 eps_A) e_A (x) e_A; the stress must lie inside the initial cone.
+std::string DruckerPrager::set_initial_stress(double* s, const Mat3& kirchhoff) const {
+  Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (kirchhoff + kirchhoff.transpose()));
+  const Vec3 tau = eig.eigenvalues();
+  const double p0 = tau.mean();
+  const ElasticModuli& e = parameters_.elastic;
+  const Vec3 eps = (Vec3::Constant(p0 / (3 * e.bulk)) + (tau - Vec3::Constant(p0)) / (2 * e.shear)).eval();
+  if (return_map(eps, s[zeta], parameters_).kind != Return::elastic)
+    return "the initial stress (principal " + std::to_string(tau[0]) + ", " + std::to_string(tau[1]) +
+           ", " + std::to_string(tau[2]) + " Pa) lies outside the yield surface";
+  const Mat3 be = hencky::assemble((2.0 * eps).array().exp().matrix(), eig.eigenvectors());
+  store_be(be, s);
+  store_symmetric(be, s, be0_xx);
+  return {};
 }
 
 void DruckerPrager::update_stress(const StressUpdate& batch) const { update_batch(batch, parameters_); }
@@ -97,7 +128,9 @@ void DruckerPrager::evaluate_output(const StressUpdate& batch, std::size_t field
   for (Size k = 0; k < batch.count; ++k) {
     const double* s = batch.state + k * batch.state_stride;
     switch (field) {
-      case 0: values[k] = equivalent_plastic_shear_strain(batch.F_new[batch.points[k]], load_be(s)); break;
+      case 0: values[k] = equivalent_plastic_shear_strain(batch.F_new[batch.points[k]], load_be(s),
+                                                        load_symmetric(s, be0_xx));
+        break;
       case 1: values[k] = s[volumetric]; break;
       case 2: values[k] = s[zeta]; break;
       case 3: values[k] = parameters_.cohesion(s[zeta]); break;

@@ -6,6 +6,7 @@
 //    force per reference area is -p J F^-T N, with N the reference outward normal and F
 //    the point's deformation gradient.
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "periporo/base/registry.hpp"
@@ -71,26 +72,49 @@ class Traction final : public SurfaceLoad {
   std::vector<double> traction_;
 };
 
+// Pressure on a plane surface (one reference normal N) or on a circle/sphere around a
+// centre (N radial, per point: cylinder and sphere walls).
 class Pressure final : public SurfaceLoad {
  public:
   explicit Pressure(const Parameters& p) : SurfaceLoad(p), pressure_(p.real("pressure")) {
-    const auto& n = p.real_list("normal");
-    normal_ = Vec3::Zero();
-    for (std::size_t d = 0; d < n.size(); ++d) normal_[static_cast<Eigen::Index>(d)] = n[d];
-    if (normal_.norm() == 0) p.fail("normal", "must not be the zero vector");
-    normal_.normalize();
+    if (p.has("normal") == p.has("centre")) p.fail("normal", "give either 'normal' (a plane surface) or 'centre' (a curved one)");
+    if (p.has("normal")) {
+      normal_ = to_vector(p.real_list("normal"));
+      if (normal_.norm() == 0) p.fail("normal", "must not be the zero vector");
+      normal_.normalize();
+    } else {
+      centre_ = to_vector(p.real_list("centre"));
+      if (!p.has("body_side")) p.fail("body_side", "is required with 'centre': is the body inside or outside the circle?");
+      radial_sign_ = p.string("body_side") == "inside" ? 1.0 : -1.0;
+    }
   }
   static ParameterSchema schema() {
     ParameterSchema s;
     s.real("pressure", "Pa", "Pressure (positive pushes into the body).");
-    s.real_list("normal", "", "Outward unit normal of the surface in the reference "
+    s.real_list("normal", "", "Outward unit normal of a plane surface in the reference "
                               "configuration (normalised if not unit).")
-        .length_is_dimension();
+        .length_is_dimension()
+        .optional();
+    s.real_list("centre", "m", "Instead of 'normal': the surface is a circle (2D) or sphere (3D) "
+                               "around this centre, with radial normals.")
+        .length_is_dimension()
+        .optional();
+    s.choice("body_side", {"inside", "outside"}, "With 'centre': the body lies inside the circle "
+                                                 "(outer wall, N points away from the centre) or "
+                                                 "outside it (a hole, N points to the centre).")
+        .optional();
+    s.real("radius", "m", "With 'centre', for a complete ring (or spherical shell) of points: "
+                          "the surface radius R; the load is then scaled so that its total equals p "
+                          "times the surface 2 pi R (4 pi R^2 in 3D), since the number of lattice "
+                          "points in a thin curved layer varies by several percent.")
+        .positive()
+        .optional();
     s.merge(layer_schema());
     return s;
   }
   static const char* summary() {
-    return "Pressure on a surface layer that follows the deformed normal (J F^-T N).";
+    return "Pressure on a surface layer that follows the deformed normal (J F^-T N); plane or "
+           "circular/spherical surfaces.";
   }
   // The layer must be as thick as layer_thickness, or the total force would be wrong by
   // the ratio: a region two points deep with the default thickness dx doubles it.
@@ -99,11 +123,29 @@ class Pressure final : public SurfaceLoad {
     const Model& m = context.model();
     double lo = 1e300, hi = -1e300;
     for (Index i : points_) {
-      const double s = m.point_vector(m.reference_position, i).dot(normal_);
+      const Vec3 X = m.point_vector(m.reference_position, i);
+      const double s = centre_ ? (X - *centre_).norm() : X.dot(normal_);
       lo = std::min(lo, s);
       hi = std::max(hi, s);
     }
-    const double layers = std::round((hi - lo) / m.spacing) + 1;
+    if (centre_ && parameters_.has("radius")) {
+      // The layer thickness that makes the total load exact: sum V / surface area.
+      double volume = 0;
+      for (Index i : points_) volume += m.volume[i];
+      const double R = parameters_.real("radius");
+      const double area = m.dimension == 2 ? 2 * M_PI * R : 4 * M_PI * R * R;
+      thickness_ = volume / area;
+      if (std::abs(thickness_ - m.spacing) > 0.5 * m.spacing)
+        parameters_.fail("region", "holds " + std::to_string(points_.size()) +
+                                       " points, not one layer of a complete ring of radius " +
+                                       std::to_string(R) + " m (effective thickness " +
+                                       std::to_string(thickness_) + " m against a spacing of " +
+                                       std::to_string(m.spacing) + " m)");
+      return;
+    }
+    // On a circle, a one-cell layer spans up to about dx (1 + sqrt 2)/2 radially.
+    const double layers = centre_ ? std::floor((hi - lo) / (1.25 * m.spacing)) + 1
+                                  : std::round((hi - lo) / m.spacing) + 1;
     if (std::abs(layers * m.spacing - thickness_) > 0.5 * m.spacing) {
       std::ostringstream msg;
       msg << "region '" << parameters_.string("region") << "' is " << layers
@@ -115,15 +157,27 @@ class Pressure final : public SurfaceLoad {
   void add_force_density(Model& m, double t) const override {
     const double scale = -pressure_ * function_.value(t) / thickness_;
     for (Index i : points_) {
-      const Vec3 area = cofactor(m.deformation_gradient[i]) * normal_;
+      const Vec3 area = cofactor(m.deformation_gradient[i]) * reference_normal(m, i);
       for (int d = 0; d < dimension_; ++d)
         m.body_force[static_cast<Size>(dimension_) * i + static_cast<Size>(d)] += scale * area[d];
     }
   }
 
  private:
+  static Vec3 to_vector(const std::vector<double>& v) {
+    Vec3 r = Vec3::Zero();
+    for (std::size_t d = 0; d < v.size(); ++d) r[static_cast<Eigen::Index>(d)] = v[d];
+    return r;
+  }
+  Vec3 reference_normal(const Model& m, Index i) const {
+    if (!centre_) return normal_;
+    return radial_sign_ * (m.point_vector(m.reference_position, i) - *centre_).normalized();
+  }
+
   double pressure_;
-  Vec3 normal_;
+  Vec3 normal_ = Vec3::Zero();
+  std::optional<Vec3> centre_;
+  double radial_sign_ = 1.0;
 };
 
 class BodyForce final : public BoundaryCondition {

@@ -4,7 +4,12 @@
 //    numerics.md 4.3 / 10.1 (the second half-kick is implicit in v, so the scheme stays
 //    second order and explicit);
 //  - local: Cundall's non-viscous damping -alpha |f| sign(v) per component, evaluated
-//    with the half-step velocity (quasi-static use only).
+//    with the half-step velocity (quasi-static use only);
+//  - adaptive: mass-proportional damping whose coefficient follows the lowest active
+//    frequency, alpha = 2 omega, omega^2 the Rayleigh quotient of the local diagonal
+//    stiffness -(a_{n+1} - a_n)/(u_{n+1} - u_n) (numerics.md 4.3, adaptive dynamic
+//    relaxation with the physical masses): near-critical damping of the slowest mode,
+//    for reaching static equilibrium (geostatic states, verification problems).
 #include <cmath>
 
 #include "periporo/base/error.hpp"
@@ -21,16 +26,19 @@ class ExplicitNewmark final : public Integrator {
  public:
   explicit ExplicitNewmark(const Parameters& p)
       : damping_(p.string("damping")), alpha_(p.real("damping_coefficient")), max_speed_(p.real("max_speed")) {
-    if (damping_ != "none" && alpha_ == 0)
+    if (damping_ == "adaptive") alpha_ = 0;  // measured from the first step on
+    else if (damping_ != "none" && alpha_ == 0)
       p.fail("damping_coefficient", "must be positive when damping = " + damping_);
   }
   static ParameterSchema schema() {
     ParameterSchema s;
-    s.choice("damping", {"none", "mass", "local"},
+    s.choice("damping", {"none", "mass", "local", "adaptive"},
              "none; mass: viscous -alpha rho v (alpha in 1/s); local: Cundall -alpha |f| "
-             "sign(v) (alpha dimensionless, 0.7-0.8 typical, quasi-static only).")
+             "sign(v) (alpha dimensionless, 0.7-0.8 typical, quasi-static only); adaptive: "
+             "viscous with alpha = 2 omega from the Rayleigh quotient of the current stiffness "
+             "(critical damping of the slowest mode: for reaching equilibrium, not physical).")
         .default_value("none");
-    s.real("damping_coefficient", "1/s or -", "alpha of the chosen damping.")
+    s.real("damping_coefficient", "1/s or -", "alpha of the chosen damping (not used by adaptive).")
         .non_negative()
         .default_value("0");
     s.real("max_speed", "m/s", "A point faster than this stops the run as unstable (0: no bound; "
@@ -75,6 +83,7 @@ class ExplicitNewmark final : public Integrator {
     m.compute_body_force(t);
     if (damping_ == "local") add_local_damping(m);
     m.assemble_acceleration(t);
+    if (damping_ == "adaptive") alpha_ = adaptive_coefficient(m, dt);
     second_half_kick(m, dt);
     for (const auto& bc : m.boundaries)
       if (bc->prescribes_motion()) bc->impose_motion(m, t);
@@ -87,7 +96,7 @@ class ExplicitNewmark final : public Integrator {
   // v_{n+1/2} = v_n + dt/2 a_n (times (1 - alpha dt/2) on v_n with mass damping);
   // u_{n+1} = u_n + dt v_{n+1/2}.
   void half_kick_and_drift(Model& m, double dt) const {
-    const double keep = damping_ == "mass" ? 1.0 - 0.5 * alpha_ * dt : 1.0;
+    const double keep = viscous() ? 1.0 - 0.5 * alpha_ * dt : 1.0;
     parallel_for_chunks(m.velocity.size(), [&](Size begin, Size end) {
       for (Size k = begin; k < end; ++k) {
         m.velocity[k] = keep * m.velocity[k] + 0.5 * dt * m.acceleration[k];
@@ -98,11 +107,31 @@ class ExplicitNewmark final : public Integrator {
 
   // v_{n+1} = (v_{n+1/2} + dt/2 a_{n+1}) / (1 + alpha dt/2) with mass damping.
   void second_half_kick(Model& m, double dt) const {
-    const double scale = damping_ == "mass" ? 1.0 / (1.0 + 0.5 * alpha_ * dt) : 1.0;
+    const double scale = viscous() ? 1.0 / (1.0 + 0.5 * alpha_ * dt) : 1.0;
     parallel_for_chunks(m.velocity.size(), [&](Size begin, Size end) {
       for (Size k = begin; k < end; ++k)
         m.velocity[k] = scale * (m.velocity[k] + 0.5 * dt * m.acceleration[k]);
     }, 4096);
+  }
+
+  bool viscous() const { return damping_ == "mass" || damping_ == "adaptive"; }
+
+  // alpha = 2 sqrt(u.K1 u / u.u), K1 the diagonal stiffness per unit mass measured over
+  // this step (Underwood's estimate); 0 when the quotient is not positive. Capped at
+  // 1.9/dt (Peridynamics.jl's choice) so that the damped kick stays contractive.
+  double adaptive_coefficient(const Model& m, double dt) const {
+    const std::vector<double>& a_old = start_.acceleration();
+    const std::vector<double>& u_old = start_.displacement();
+    const double numerator = deterministic_sum(m.velocity.size(), [&](Size k) {
+      const double du = m.displacement[k] - u_old[k];
+      if (du == 0) return 0.0;
+      return -m.displacement[k] * m.displacement[k] * (m.acceleration[k] - a_old[k]) / du;
+    });
+    const double denominator = deterministic_sum(m.velocity.size(), [&](Size k) {
+      return m.displacement[k] * m.displacement[k];
+    });
+    if (!(numerator > 0) || !(denominator > 0)) return 0.0;
+    return std::min(2.0 * std::sqrt(numerator / denominator), 1.9 / dt);
   }
 
   void add_local_damping(Model& m) const {
@@ -137,7 +166,7 @@ class ExplicitNewmark final : public Integrator {
   }
 
   std::string damping_;
-  double alpha_;
+  double alpha_;  // adaptive: the value measured at the last step
   double max_speed_;
   StepSnapshot start_;
 };

@@ -48,6 +48,13 @@ class ConstitutiveModel {
   virtual std::vector<StateVariable> state_layout() const { return {}; }
   virtual void initialize_state(double* /*state*/, Size /*count*/) const {}
 
+  // Encodes an initial Kirchhoff stress (in the in-situ reference, F = 1) in the state of
+  // one point. Returns an empty string, or why it cannot (not supported, or the stress is
+  // outside the elastic domain).
+  virtual std::string set_initial_stress(double* /*state*/, const Mat3& /*kirchhoff*/) const {
+    return "this material does not support an initial stress";
+  }
+
   // Computes P for every point of the batch and advances the state.
   virtual void update_stress(const StressUpdate& batch) const = 0;
 

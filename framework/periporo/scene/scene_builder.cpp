@@ -15,6 +15,7 @@
 #include "periporo/scene/element_reader.hpp"
 #include "periporo/scene/scene_schema.hpp"
 #include "periporo/scene/xml_document.hpp"
+#include "periporo/simulation/initial_stress.hpp"
 #include "periporo/simulation/setup_context.hpp"
 
 namespace periporo {
@@ -52,6 +53,7 @@ class SceneReader : private ElementReader {
     read_regions(m);
     read_boundaries(m);
     m.prepare();
+    read_initial_stress(m);
     read_integrator(*sim);
     read_outputs(*sim);
     read_checkpoint(*sim);
@@ -74,7 +76,7 @@ class SceneReader : private ElementReader {
                                         std::string(root.name()) + ">");
     expect_children(root, {"plugins", "discretization", "influence", "neighbor_search",
                            "stabilization", "materials", "bodies", "regions", "integrator",
-                           "boundary_conditions", "outputs", "checkpoint"});
+                           "boundary_conditions", "outputs", "checkpoint", "initial_stress"});
     const Parameters p = params(root, scene_schema::root());
     dimension_ = static_cast<int>(p.integer("dimension"));
     title_ = p.has("title") ? p.string("title") : "";
@@ -308,6 +310,31 @@ class SceneReader : private ElementReader {
     }
   }
 
+  void read_initial_stress(Model& m) {
+    const auto n = doc_.root().child("initial_stress");
+    if (!n) return;
+    expect_children(n, {});
+    const Parameters p = params(n, scene_schema::initial_stress());
+    GeostaticStress field;
+    field.k0 = p.real("K0");
+    field.gravity = p.real("gravity");
+    const auto& surface = p.real_list("surface");
+    if (surface.size() == 1) {
+      field.surface = {{0.0, surface[0]}};
+    } else if (dimension_ == 3) {
+      p.fail("surface", "must be one height in 3D");
+    } else {
+      if (surface.size() % 2 != 0) p.fail("surface", "must hold one height or (x, H) pairs");
+      for (std::size_t k = 0; k < surface.size(); k += 2) {
+        if (k > 0 && !(surface[k] > surface[k - 2])) p.fail("surface", "x must increase from pair to pair");
+        field.surface.emplace_back(surface[k], surface[k + 1]);
+      }
+    }
+    const SetupContext context(m, regions_);
+    const std::string complaint = apply_initial_stress(m, context.region(p).points, field);
+    if (!complaint.empty()) throw InputError(p.where(), complaint);
+  }
+
   void read_integrator(Simulation& sim) {
     const auto n = required_child("integrator");
     expect_children(n, {});
@@ -425,6 +452,8 @@ std::vector<SceneElementDoc> scene_element_docs() {
       {"circle / sphere", "Shape: disk (2D) or ball (3D).", ball()},
       {"union / difference", "Shape: union of the child shapes; first child minus the others.",
        none()},
+      {"periporo/initial_stress", "In-situ stress at t = 0, encoded in each material's state "
+                                  "(materials without initial-stress support refuse it).", initial_stress()},
       {"periporo/checkpoint", "Periodic HDF5 checkpoints of the complete state (optional; a run "
                               "also checkpoints on SIGINT/SIGTERM and when it fails).", checkpoint()},
   };

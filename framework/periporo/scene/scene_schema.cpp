@@ -98,6 +98,19 @@ ParameterSchema checkpoint() {
   return s;
 }
 
+ParameterSchema initial_stress() {
+  ParameterSchema s;
+  s.choice("type", {"geostatic"}, "geostatic: sigma_v = -rho g depth below the ground surface, "
+                                  "sigma_h = K0 sigma_v (numerics.md 5.4).");
+  s.string("region", "Region whose points start stressed ('all' for every point).").default_value("all");
+  s.real_list("surface", "m", "Ground surface: one height (level ground), or 'x1 H1; x2 H2; ...' "
+                              "pairs with increasing x (piecewise linear, constant beyond the ends). "
+                              "The vertical axis is y in 2D, z in 3D.");
+  s.real("K0", "", "Coefficient of earth pressure at rest, sigma_h / sigma_v.").positive();
+  s.real("gravity", "m/s^2", "g used for the overburden (match the body force).").positive().default_value("9.81");
+  return s;
+}
+
 ParameterSchema none() { return {}; }
 
 }  // namespace periporo::scene_schema

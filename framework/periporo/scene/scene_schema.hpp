@@ -16,6 +16,7 @@ ParameterSchema box();
 ParameterSchema polygon();
 ParameterSchema ball();
 ParameterSchema checkpoint();
+ParameterSchema initial_stress();
 ParameterSchema none();  // for <union>, <difference> and section elements
 
 }  // namespace periporo::scene_schema

@@ -14,6 +14,7 @@ class StepSnapshot {
   void save(const Model& m);
   void restore(Model& m) const;
   const std::vector<double>& displacement() const { return displacement_; }
+  const std::vector<double>& acceleration() const { return acceleration_; }
 
  private:
   std::vector<double> displacement_, velocity_, acceleration_, force_density_, body_force_, damping_force_;

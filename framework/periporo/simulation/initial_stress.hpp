@@ -1,0 +1,33 @@
+// Initial (in-situ) stress: a Kirchhoff stress given per point in the reference
+// configuration, handed to each material to encode in its state (numerics.md 5.4: for
+// the multiplicative models, b^e_0 from the principal elastic log strains of tau_0).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "periporo/base/types.hpp"
+
+namespace periporo {
+
+class Model;
+
+// Geostatic field (numerics.md 5.4), tension positive: sigma_v = -rho g (H(x) - y) below
+// the ground surface H(x) (zero above it), sigma_h = K0 sigma_v on the horizontal axes.
+// The vertical axis is y in 2D and z in 3D; H(x) is piecewise linear through
+// `surface` (x, H) pairs sorted by x, constant beyond its ends.
+struct GeostaticStress {
+  double gravity = 9.81;  // m/s^2
+  double k0 = 0.5;
+  std::vector<std::pair<double, double>> surface;  // (x, H)
+
+  double surface_height(double x) const;
+  Mat3 kirchhoff(const Model& m, Index point) const;
+};
+
+// Encodes tau_0 = field.kirchhoff(point) in the state of each listed point. Returns an
+// empty string, or the first complaint of a material (not supported, not admissible)
+// naming the point.
+std::string apply_initial_stress(Model& m, const std::vector<Index>& points, const GeostaticStress& field);
+
+}  // namespace periporo
