@@ -25,19 +25,23 @@ std::string block_xml(const Case& c, int cells, bool plastic, bool platens, cons
                     "friction_angle=\"30\" dilation_angle=\"5\" matching=\"plane_strain_non_associated\"/>"
               : "<material name=\"m\" type=\"hencky_elastic\" density=\"1000\" youngs_modulus=\"1e7\" poisson_ratio=\"" +
                     number(c.poisson) + "\"/>";
-  return substitute(R"(<periporo dimension="2" title="stability block">
+  // Twice: the regions text holds placeholders of its own.
+  const std::map<std::string, std::string> values = {
+      {"discretization", discretization_xml(c, dx)}, {"material", material}, {"lo", number(-layer)},
+      {"hi", number(1 + layer)}, {"lo_out", number(-layer - 1)}, {"hi_out", number(2 + layer)},
+      {"boundaries", boundaries},
+      {"regions", platens ? "  <regions>\n    <region name=\"base\"><box lower=\"-1 {lo_out}\" upper=\"2 0\"/></region>\n"
+                            "    <region name=\"platen\"><box lower=\"-1 1\" upper=\"2 {hi_out}\"/></region>\n  </regions>\n"
+                          : ""},
+      {"dt", time_step}, {"vmax", number(max_speed)}};
+  return substitute(substitute(R"(<periporo dimension="2" title="stability block">
   <plugins><plugin name="elastic"/><plugin name="drucker_prager"/></plugins>
 {discretization}  <materials>{material}</materials>
   <bodies><body material="m"><box lower="0 {lo}" upper="1 {hi}"/></body></bodies>
 {regions}  <boundary_conditions>{boundaries}</boundary_conditions>
   <integrator type="explicit_newmark" time_step="{dt}" end_time="1" max_speed="{vmax}"/>
 </periporo>
-)", {{"discretization", discretization_xml(c, dx)}, {"material", material}, {"lo", number(-layer)},
-     {"hi", number(1 + layer)}, {"lo_out", number(-layer - 1)}, {"hi_out", number(2 + layer)},
-     {"boundaries", boundaries},
-     {"regions", platens ? "  <regions>\n    <region name=\"base\"><box lower=\"-1 {lo_out}\" upper=\"2 0\"/></region>\n"
-                           "    <region name=\"platen\"><box lower=\"-1 1\" upper=\"2 {hi_out}\"/></region>\n  </regions>\n"
-                         : ""}, {"dt", time_step}, {"vmax", number(max_speed)}});
+)", values), values);
 }
 
 const char* kPlatens = R"(
@@ -93,7 +97,10 @@ double max_frequency(Model& m, int iterations) {
       vv += v[k] * v[k];
     }
     lambda = va / vv;
-    v = a;
+    double aa = 0;
+    for (double x : a) aa += x * x;
+    const double scale = 1.0 / std::sqrt(aa);
+    for (Size k = 0; k < n; ++k) v[k] = a[k] * scale;
   }
   m.displacement = u0;
   m.update_positions();
