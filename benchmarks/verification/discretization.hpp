@@ -11,7 +11,8 @@ namespace periporo::verification {
 inline std::string discretization_xml(const Case& c, double spacing) {
   return "  <discretization spacing=\"" + number(spacing) + "\" horizon_ratio=\"" + number(c.ratio) +
          "\" jitter=\"" + number(c.jitter) + "\"/>\n  <influence type=\"" + c.influence +
-         "\"/>\n  <stabilization coefficient=\"" + number(c.stabilization) + "\"/>\n";
+         "\"/>\n  <stabilization coefficient=\"" + number(c.stabilization) +
+         "\" yielding_factor=\"" + number(c.yielding_factor) + "\"/>\n";
 }
 
 inline std::string integrator_xml(const Case& c, double end_time, const std::string& damping) {

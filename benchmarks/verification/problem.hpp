@@ -22,6 +22,7 @@ struct Case {
   double ratio = 3.015;               // m = delta / dx
   std::string influence = "constant";
   double stabilization = 0.5;         // C_s
+  double yielding_factor = 1;         // factor on C_s where the material yields
   double jitter = 0;                  // fraction of dx
   double poisson = 0.3;
   double safety = 0.5;                // time step = safety x stable estimate

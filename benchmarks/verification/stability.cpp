@@ -249,15 +249,22 @@ LargeStrain large_uniaxial_strain(double lambda, double poisson, int cells) {
   // tau_yy = K ln lambda + 2G (2/3) ln lambda, sigma = tau / J with J = lambda.
   const double K = E / (3 * (1 - 2 * poisson)), G = E / (2 * (1 + poisson)), e = std::log(lambda);
   const double sigma_yy = (K * e + 4.0 / 3.0 * G * e) / lambda;
-  double worst = 0;
+  double worst = 0, stretch = 0, mean = 0;
+  Size n = 0;
   for (Size i = 0; i < m.point_count(); ++i) {
     const double y = m.reference_position[2 * i + 1];
     if (y < m.horizon || y > 1 - m.horizon) continue;
     const Mat3& F = m.deformation_gradient[i];
     const Mat3 sigma = m.piola_stress[i] * F.transpose() / F.determinant();
     worst = std::max(worst, std::abs(sigma(1, 1) - sigma_yy) / std::abs(sigma_yy));
+    stretch += F(1, 1);
+    mean += sigma(1, 1);
+    ++n;
   }
   out.stress_error = worst;
+  out.mean_stretch = stretch / static_cast<double>(n);
+  out.mean_sigma = mean / static_cast<double>(n);
+  out.analytic_sigma = sigma_yy;
   return out;
 }
 

@@ -50,6 +50,8 @@ double long_run_energy_drift(int cells, long steps, double& wall_seconds);
 // run at the automatic (reference-configuration) time step stayed stable.
 struct LargeStrain {
   double stress_error = 0;
+  double mean_stretch = 0;     // interior F_yy, against lambda
+  double mean_sigma = 0, analytic_sigma = 0;  // interior sigma_yy (Pa)
   bool stable = true;
   std::string message;
   long steps = 0;

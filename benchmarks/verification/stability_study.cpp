@@ -67,14 +67,21 @@ void long_run(long steps) {
 
 void large_strain() {
   std::printf("## Large uniaxial strain (laterally constrained Hencky block, 10 x 10, automatic step)\n\n");
-  std::printf("| stretch | nu | stable | steps | interior sigma_yy error | message |\n|---|---|---|---|---|---|\n");
+  std::printf("| stretch | nu | stable | steps | interior F_yy | interior sigma_yy (mean, MPa) | Hencky (MPa) | worst error | message |\n|---|---|---|---|---|---|---|---|---|\n");
   for (const double nu : {0.3, 0.495})
-    for (const double lambda : {0.3, 2.5}) {
+    for (const double lambda : {0.3, 0.5, 0.8, 2.5}) {
       const LargeStrain r = large_uniaxial_strain(lambda, nu, 10);
-      std::printf("| %.2g | %.3g | %s | %ld | %.3g | %s |\n", lambda, nu, r.stable ? "yes" : "no", r.steps, r.stress_error,
-                  r.message.substr(0, 160).c_str());
+      std::printf("| %.2g | %.3g | %s | %ld | %.4f | %.4g | %.4g | %.3g | %s |\n", lambda, nu, r.stable ? "yes" : "no", r.steps,
+                  r.mean_stretch, r.mean_sigma / 1e6, r.analytic_sigma / 1e6, r.stress_error, r.message.substr(0, 160).c_str());
       std::fflush(stdout);
     }
+  std::printf("\nResolution (stretch 0.3, nu = 0.3):\n\n| cells | interior F_yy | interior sigma_yy (MPa) | Hencky (MPa) | worst error |\n|---|---|---|---|---|\n");
+  for (const int cells : {10, 20, 40}) {
+    const LargeStrain r = large_uniaxial_strain(0.3, 0.3, cells);
+    std::printf("| %d | %.4f | %.4g | %.4g | %.3g |\n", cells, r.mean_stretch, r.mean_sigma / 1e6, r.analytic_sigma / 1e6,
+                r.stress_error);
+    std::fflush(stdout);
+  }
   std::printf("\n");
 }
 

@@ -6,6 +6,7 @@
 // usage: verification_study [PROBLEM ...] [--quick] [--csv FILE]
 //        verification_study PROBLEM --single RESOLUTION [--ratio M] [--stabilization C]
 //                           [--influence W] [--jitter J] [--poisson NU] [--safety S]
+//                           [--yielding-factor F]
 //   PROBLEM: cantilever lame_cylinder hill_cylinder strip_footing geostatic_column
 //            wave_speed (default: all); --quick: the coarse levels only; --single: one
 //            run of the given case.
@@ -64,6 +65,7 @@ int main(int argc, char** argv) {
     else if (std::strcmp(argv[k], "--ratio") == 0) one.ratio = value();
     else if (std::strcmp(argv[k], "--stabilization") == 0) one.stabilization = value();
     else if (std::strcmp(argv[k], "--jitter") == 0) one.jitter = value();
+    else if (std::strcmp(argv[k], "--yielding-factor") == 0) one.yielding_factor = value();
     else if (std::strcmp(argv[k], "--poisson") == 0) one.poisson = value();
     else if (std::strcmp(argv[k], "--safety") == 0) one.safety = value();
     else if (std::strcmp(argv[k], "--influence") == 0 && k + 1 < argc) one.influence = argv[++k];

@@ -116,6 +116,15 @@ bool DruckerPrager::stored_energy(const StressUpdate& batch, double* energy) con
   return true;
 }
 
+// min(1, zeta / zeta_y) with zeta_y = c0 / G, the order of the elastic shear strain at
+// yield: a point that has flowed by more than its elastic range counts as plastic, and
+// stays so on elastic unloading (a flag of the last step alone chatters).
+void DruckerPrager::yielding_indicator(const StressUpdate& batch, double* indicator) const {
+  const double zeta_y = parameters_.c0 / parameters_.elastic.shear;
+  for (Size k = 0; k < batch.count; ++k)
+    indicator[k] = std::min(1.0, batch.state[k * batch.state_stride + zeta] / zeta_y);
+}
+
 std::vector<StateVariable> DruckerPrager::output_fields() const {
   return {{"equivalent_plastic_shear_strain", 1, "sqrt(2/3) |dev E^p|, E^p = ln(C^p)/2"},
           {"plastic_volumetric_strain", 1, "ln J^p, positive = dilation"},

@@ -30,6 +30,7 @@ class DruckerPrager final : public ConstitutiveModel {
   std::string set_initial_stress(double* state, const Mat3& kirchhoff) const override;
   void update_stress(const StressUpdate& batch) const override;
   bool stored_energy(const StressUpdate& batch, double* energy) const override;
+  void yielding_indicator(const StressUpdate& batch, double* indicator) const override;
   std::vector<StateVariable> output_fields() const override;
   void evaluate_output(const StressUpdate& batch, std::size_t field, double* values) const override;
 

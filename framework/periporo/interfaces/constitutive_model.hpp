@@ -58,6 +58,11 @@ class ConstitutiveModel {
   // Computes P for every point of the batch and advances the state.
   virtual void update_stress(const StressUpdate& batch) const = 0;
 
+  // Per point of the batch, in [0, 1]: how far the point yielded in the last update
+  // (0 elastic, 1 flowing). Scales the stabilisation where the scene asks for it
+  // (<stabilization yielding_factor>). Default: elastic, nothing written.
+  virtual void yielding_indicator(const StressUpdate& /*batch*/, double* /*indicator*/) const {}
+
   // Stored (elastic) energy per unit reference volume at F_new and the current state,
   // one value per point of the batch. Returns false if the model cannot say.
   virtual bool stored_energy(const StressUpdate& /*batch*/, double* /*energy*/) const {

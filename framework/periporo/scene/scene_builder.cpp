@@ -103,6 +103,7 @@ class SceneReader : private ElementReader {
                                : validate_parameters(scene_schema::stabilization(), {},
                                                      where(doc_.root()), dimension_);
     m.stabilization.coefficient = sp.real("coefficient");
+    m.stabilization.yielding_factor = sp.real("yielding_factor");
   }
 
   void read_materials(Model& m) {

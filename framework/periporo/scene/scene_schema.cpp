@@ -55,6 +55,13 @@ ParameterSchema stabilization() {
                             "zero-energy modes; 0 switches it off.")
       .non_negative()
       .default_value("0.5");
+  s.real("yielding_factor", "", "Factor on G_i at points whose material yields in the step "
+                                "(1: the elastic penalty everywhere; 0: none where the material "
+                                "flows). The penalty is elastic and does not yield, so it resists "
+                                "plastic mechanisms (docs/verification.md).")
+      .at_least(0)
+      .at_most(1)
+      .default_value("1");
   return s;
 }
 

@@ -44,6 +44,7 @@ void Model::prepare() {
                                stabilization_stiffness(dimension, mat.moduli) /
                                weighted_volume[i];
   }
+  elastic_stabilization_modulus = stabilization_modulus;
   for (auto& mat : materials) {
     mat.state_stride = mat.model->state_size();
     mat.state.assign(mat.points.size() * mat.state_stride, 0.0);
@@ -74,6 +75,7 @@ void Model::compute_internal_force(double dt) {
   std::swap(previous_deformation_gradient, deformation_gradient);
   compute_deformation_gradient(*this);
   update_stress(dt);
+  if (stabilization.yielding_factor < 1 && stabilization.coefficient > 0) update_stabilization_moduli();
   compute_bond_operator(*this);
   compute_force_density(*this);
 }
@@ -82,6 +84,21 @@ void Model::update_stress(double dt) {
   for (auto& mat : materials) {
     parallel_for_chunks(mat.points.size(), [&](Size begin, Size end) {
       mat.model->update_stress(batch_of(*this, mat, begin, end, dt));
+    });
+  }
+}
+
+void Model::update_stabilization_moduli() {
+  const double reduction = 1.0 - stabilization.yielding_factor;
+  for (auto& mat : materials) {
+    parallel_for_chunks(mat.points.size(), [&](Size begin, Size end) {
+      std::vector<double> indicator(end - begin, 0.0);
+      StressUpdate batch = batch_of(*this, mat, begin, end, 0.0);
+      mat.model->yielding_indicator(batch, indicator.data());
+      for (Size k = begin; k < end; ++k) {
+        const Index i = mat.points[k];
+        stabilization_modulus[i] = elastic_stabilization_modulus[i] * (1.0 - reduction * indicator[k - begin]);
+      }
     });
   }
 }

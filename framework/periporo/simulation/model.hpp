@@ -43,8 +43,11 @@ struct EnergyLedger {
 
 // The stabilisation of the correspondence force (numerics.md 2.2):
 // T = omega P K^-1 xi + G omega z, with G_i = coefficient * modulus / m_i.
+// With yielding_factor < 1, G_i is scaled by 1 - (1 - yielding_factor) y_i each step,
+// y_i in [0, 1] the material's yielding indicator after its stress update.
 struct Stabilization {
-  double coefficient = 0;  // C_s; 0 switches the term off
+  double coefficient = 0;      // C_s; 0 switches the term off
+  double yielding_factor = 1;  // factor on G_i where the material yields
 };
 
 class Model {
@@ -71,7 +74,8 @@ class Model {
   std::vector<int> material_of;  // index into `materials`
   // -- per point, tensors --
   std::vector<double> shape_tensor_inverse;      // K^-1, D*D each
-  std::vector<double> stabilization_modulus;     // G_i
+  std::vector<double> stabilization_modulus;     // G_i, this step
+  std::vector<double> elastic_stabilization_modulus;  // G_i of the elastic material
   std::vector<Mat3> deformation_gradient;        // F at the current step
   std::vector<Mat3> previous_deformation_gradient;
   std::vector<Mat3> piola_stress;                // P
@@ -97,6 +101,9 @@ class Model {
   void compute_internal_force(double dt);
   // The stress update alone (every material on its own points), for F already computed.
   void update_stress(double dt);
+  // G_i from the elastic value and the materials' yielding indicators (only when
+  // stabilization.yielding_factor < 1).
+  void update_stabilization_moduli();
   // b from the force-applying boundary conditions at time t.
   void compute_body_force(double t);
   // a = (L + b + d) / rho, then the prescribed components.
