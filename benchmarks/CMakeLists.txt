@@ -13,3 +13,4 @@ periporo_benchmark(bench_step bench_step.cpp ${PROJECT_SOURCE_DIR}/tests/support
 periporo_benchmark(bench_material bench_material.cpp)
 periporo_benchmark(shear_bands_study shear_bands_study.cpp)
 add_subdirectory(verification)
+periporo_benchmark(bench_scaling bench_scaling.cpp ${PROJECT_SOURCE_DIR}/tests/support/scene_fixture.cpp)

@@ -7,6 +7,7 @@ add_library(periporo_modules OBJECT
   integrators/explicit_newmark.cpp
   boundary/prescribed_motion.cpp
   boundary/surface_loads.cpp
+  boundary/frictional_plane.cpp
   output/point_fields.cpp
   output/vtk_series.cpp
   output/csv_histories.cpp

@@ -26,8 +26,8 @@ def main():
     lines = []
     for problem, runs in by_problem.items():
         lines.append(f"### {problem}\n")
-        lines.append("| sweep | resolution | m | influence | C_s | jitter | computed | analytic | error | points | steps | wall (s) | rate |")
-        lines.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+        lines.append("| sweep | resolution | m | influence | C_s | yielding factor | jitter | computed | analytic | error | points | steps | wall (s) | rate |")
+        lines.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
         previous = None
         for r in runs:
             rate = ""
@@ -38,19 +38,19 @@ def main():
                     rate = f"{math.log(e0 / e1) / math.log(n1 / n0):.2f}"
             if r["sweep"] == "resolution":
                 previous = r
-            lines.append(f"| {r['sweep']} | {r['resolution']} | {r['ratio']} | {r['influence']} | {r['stabilization']} | "
+            lines.append(f"| {r['sweep']} | {r['resolution']} | {r['ratio']} | {r['influence']} | {r['stabilization']} | {r['yielding_factor']} | "
                          f"{r['jitter']} | {float(r['computed']):.5g} | {float(r['analytic']):.5g} | {float(r['error']):.3g} | "
                          f"{r['points']} | {r['steps']} | {float(r['wall_s']):.2f} | {rate} |")
         lines.append("")
         fig, ax = plt.subplots(figsize=(5.5, 4))
         groups = defaultdict(list)
         for r in runs:
-            if r["sweep"] in ("resolution", "influence"):
-                groups[(r["influence"], r["stabilization"])].append(r)
-        for (influence, cs), g in sorted(groups.items()):
+            if r["sweep"] in ("resolution", "influence", "unstabilized", "yielding_factor_0"):
+                groups[(r["influence"], r["stabilization"], r["yielding_factor"])].append(r)
+        for (influence, cs, yf), g in sorted(groups.items()):
             g.sort(key=lambda r: float(r["wall_s"]))
             ax.loglog([float(r["wall_s"]) for r in g], [float(r["error"]) for r in g], "o-",
-                      label=f"{influence}, C_s={cs}")
+                      label=f"{influence}, C_s={cs}" + ("" if yf == "1" else f", yielding factor {yf}"))
         others = [r for r in runs if r["sweep"] in ("ratio", "stabilization")]
         for r in others:
             ax.loglog(float(r["wall_s"]), float(r["error"]), "kx")

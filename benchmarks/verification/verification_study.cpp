@@ -41,9 +41,9 @@ Sweep sweep_of(const std::string& problem, bool quick) {
 
 void print_row(std::ostream& out, const std::string& sweep, const Case& c, const Outcome& o) {
   char line[1024];
-  std::snprintf(line, sizeof line, "%s,%s,%g,%g,%s,%g,%g,%.10g,%.10g,%.6g,%zu,%zu,%ld,%.4f,%d,\"%s\"\n",
+  std::snprintf(line, sizeof line, "%s,%s,%g,%g,%s,%g,%g,%g,%.10g,%.10g,%.6g,%zu,%zu,%ld,%.4f,%d,\"%s\"\n",
                 o.problem.c_str(), sweep.c_str(), c.resolution, c.ratio, c.influence.c_str(), c.stabilization,
-                c.jitter, o.computed, o.analytic, o.error, o.points, o.bonds, o.steps, o.wall_seconds,
+                c.yielding_factor, c.jitter, o.computed, o.analytic, o.error, o.points, o.bonds, o.steps, o.wall_seconds,
                 o.converged ? 1 : 0, o.note.c_str());
   out << line;
   out.flush();
@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
   std::ofstream file;
   if (!csv_file.empty()) file.open(csv_file);
   std::ostream& out = csv_file.empty() ? std::cout : file;
-  out << "problem,sweep,resolution,ratio,influence,stabilization,jitter,computed,analytic,error,points,bonds,"
+  out << "problem,sweep,resolution,ratio,influence,stabilization,yielding_factor,jitter,computed,analytic,error,points,bonds,"
          "steps,wall_s,converged,note\n";
   if (single) {
     for (const auto& name : selected) print_row(out, "single", one, problems().at(name)(one));
@@ -131,6 +131,21 @@ int main(int argc, char** argv) {
       c.jitter = 0.2;
       print_row(out, "jitter", c, run(c));
     }
+    // delta-convergence without stabilisation, and (plastic problems) with the penalty
+    // released where the material flows.
+    for (double r : {s.resolutions.front(), s.base_resolution, s.resolutions.back()}) {
+      Case c;
+      c.resolution = r;
+      c.stabilization = 0;
+      print_row(out, "unstabilized", c, run(c));
+    }
+    if (name == "hill_cylinder" || name == "strip_footing")
+      for (double r : {s.resolutions.front(), s.base_resolution, s.resolutions.back()}) {
+        Case c;
+        c.resolution = r;
+        c.yielding_factor = 0;
+        print_row(out, "yielding_factor_0", c, run(c));
+      }
   }
   return 0;
 }

@@ -77,7 +77,10 @@ class ExplicitNewmark final : public Integrator {
     half_kick_and_drift(m, dt);
     const double t = m.time + dt;
     for (const auto& bc : m.boundaries)
-      if (bc->prescribes_motion()) bc->impose_motion(m, t);
+      if (bc->prescribes_motion()) {
+        bc->correct_drift(m, t, dt);
+        bc->impose_motion(m, t);
+      }
     m.update_positions();
     m.compute_internal_force(dt);
     m.compute_body_force(t);

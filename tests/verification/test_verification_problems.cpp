@@ -14,16 +14,27 @@ using namespace periporo::verification;
 TEST_CASE("cantilever tip deflection converges to Timoshenko's at second order") {
   Case coarse, fine;
   coarse.resolution = 4;
-  fine.resolution = 8;
+  fine.resolution = 6;  // 8 would take minutes under the sanitizers
   const Outcome a = cantilever(coarse), b = cantilever(fine);
-  const double rate = std::log(a.error / b.error) / std::log(2.0);
-  INFO("h/dx = 4: " << a.computed << " m, h/dx = 8: " << b.computed << " m, Timoshenko " << b.analytic
+  const double rate = std::log(a.error / b.error) / std::log(6.0 / 4.0);
+  INFO("h/dx = 4: " << a.computed << " m, h/dx = 6: " << b.computed << " m, Timoshenko " << b.analytic
                     << " m; errors " << a.error << ", " << b.error << ", rate " << rate);
   CHECK(a.converged);
   CHECK(b.converged);
-  CHECK(b.error < 0.16);  // study: 0.141 (stabilisation stiffness, O((delta/h)^2))
-  CHECK(rate > 1.5);      // study: 1.64-2.13 between successive levels
+  CHECK(b.error < 0.27);  // study: 0.246 (stabilisation stiffness, O((delta/h)^2)); 0.033 at 16
+  CHECK(rate > 1.5);      // study: 1.64 here, up to 2.13 between finer levels
   CHECK(b.computed < b.analytic);  // the stabilisation stiffens: deflection from below
+}
+
+TEST_CASE("the P-wave speed converges at close to second order in the spacing") {
+  Case coarse, fine;
+  coarse.resolution = 8;
+  fine.resolution = 16;
+  const Outcome a = wave_speed(coarse), b = wave_speed(fine);
+  const double rate = std::log(a.error / b.error) / std::log(2.0);
+  INFO("errors " << a.error << ", " << b.error << ", rate " << rate);
+  CHECK(b.error < 0.006);  // study: 0.0044
+  CHECK(rate > 1.4);       // study: 1.68 between 8 and 16
 }
 
 TEST_CASE("Lame cylinder: stresses away from the boundary layer and the outer expansion") {

@@ -31,10 +31,12 @@ ParameterSchema integrator_common_schema() {
                  "Fixed time step, or 'auto' for the stable estimate times safety_factor.")
       .positive()
       .default_value("auto");
-  s.real("safety_factor", "", "Fraction of the stable estimate used when time_step = auto.")
+  s.real("safety_factor", "", "Fraction of the stable estimate used when time_step = auto. The "
+                              "estimate is 2.0-2.3 times below the measured stability limit "
+                              "(docs/verification.md), so the default 0.8 runs at 0.35-0.4 of it.")
       .greater_than(0)
       .at_most(1)
-      .default_value("0.5");
+      .default_value("0.8");
   return s;
 }
 

@@ -21,7 +21,11 @@ class BoundaryCondition {
   virtual void bind(const SetupContext& context) = 0;
 
   // After the drift: overwrite prescribed displacement and velocity components at time t.
+  // Called again after the second half-kick (same t) for the end-of-step velocity.
   virtual void impose_motion(Model& /*model*/, double /*t*/) const {}
+  // After the drift u += dt v_{n+1/2}, once per step and before impose_motion: a contact may correct the half-step
+  // velocity and the displacement that it produced (prescribes_motion() must be true).
+  virtual void correct_drift(Model& /*model*/, double /*t*/, double /*dt*/) const {}
   // Adds this condition's force density (per reference volume) to model.body_force.
   virtual void add_force_density(Model& /*model*/, double /*t*/) const {}
   // After the accelerations are assembled: overwrite prescribed acceleration components.

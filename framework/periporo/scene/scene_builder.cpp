@@ -260,7 +260,8 @@ class SceneReader : private ElementReader {
       expect_children(in, {});
       influence = create(registry_.influence, in);
     } else {
-      influence = create_default(registry_.influence, "constant");
+      // The verification study's most accurate choice at equal cost (docs/verification.md).
+      influence = create_default(registry_.influence, "gaussian");
     }
     if (ns) {
       expect_children(ns, {});

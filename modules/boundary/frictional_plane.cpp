@@ -1,0 +1,104 @@
+// A rigid plane with Coulomb friction, treated kinematically (numerics.md 5.3, in the
+// style of Bardenhagen et al. 2000): a point whose gap g = (x - x_b).n - r0 closes is
+// put back on the plane, its approaching normal velocity is removed (Delta v_n = -v_n)
+// and its tangential velocity is reduced by at most mu |Delta v_n|: it sticks when
+// |v_t| <= mu |Delta v_n|, otherwise it slides with the Coulomb bound on the tangential
+// impulse. A receding point separates freely. Applied after the drift (to v_{n+1/2},
+// taking back the part of the drift that the removed velocity made, so that a sticking
+// point does not creep) and after the second kick (to v_{n+1}); no penalty stiffness,
+// so the stable time step is unchanged.
+#include <cmath>
+
+#include "periporo/base/registry.hpp"
+#include "periporo/interfaces/boundary_condition.hpp"
+#include "periporo/simulation/model.hpp"
+#include "periporo/simulation/setup_context.hpp"
+
+namespace periporo {
+namespace {
+
+class FrictionalPlane final : public BoundaryCondition {
+ public:
+  explicit FrictionalPlane(const Parameters& p) : parameters_(p), friction_(p.real("friction")) {
+    normal_ = to_vector(p.real_list("normal"));
+    if (normal_.norm() == 0) p.fail("normal", "must not be the zero vector");
+    normal_.normalize();
+    origin_ = to_vector(p.real_list("point"));
+  }
+  static ParameterSchema schema() {
+    ParameterSchema s;
+    s.real_list("point", "m", "A point of the plane.").length_is_dimension();
+    s.real_list("normal", "", "Unit normal of the plane pointing into the body (normalised if not unit).")
+        .length_is_dimension();
+    s.real("friction", "", "Coulomb friction coefficient mu (0: smooth).").non_negative();
+    s.real("offset", "m", "Contact distance r0 of a point from the plane (default: half the spacing, "
+                          "the half-cell the point stands for).")
+        .non_negative()
+        .optional();
+    return s;
+  }
+  static const char* summary() {
+    return "Rigid plane with Coulomb friction (kinematic contact): points can slide, stick or separate.";
+  }
+
+  void bind(const SetupContext& context) override {
+    points_ = context.region(parameters_).points;
+    dimension_ = context.model().dimension;
+    offset_ = parameters_.has("offset") ? parameters_.real("offset") : 0.5 * context.model().spacing;
+    tolerance_ = 1e-9 * context.model().spacing;
+  }
+  bool prescribes_motion() const override { return true; }
+
+  // End of step: the velocity alone (the positions are final).
+  void impose_motion(Model& m, double /*t*/) const override { correct(m, 0.0); }
+  void correct_drift(Model& m, double /*t*/, double dt) const override { correct(m, dt); }
+
+ private:
+  // dt > 0 (after the drift): also put penetrating points back on the plane and take
+  // back the tangential drift dt * (removed tangential velocity).
+  void correct(Model& m, double dt) const {
+    const Size D = static_cast<Size>(dimension_);
+    for (Index i : points_) {
+      const Vec3 x = m.point_vector(m.reference_position, i) + m.point_vector(m.displacement, i);
+      const double gap = (x - origin_).dot(normal_) - offset_;
+      if (gap > tolerance_) continue;
+      Vec3 u = m.point_vector(m.displacement, i);
+      if (gap < 0 && dt > 0) u -= gap * normal_;  // back onto the plane
+      Vec3 v = m.point_vector(m.velocity, i);
+      const double vn = v.dot(normal_);
+      if (vn < 0) {
+        const Vec3 tangential = v - vn * normal_;
+        const double slip = tangential.norm();
+        const double bound = friction_ * (-vn);
+        const Vec3 kept = tangential * (slip > bound ? (slip - bound) / slip : 0.0);
+        u -= dt * (tangential - kept);
+        v = kept;
+      }
+      for (Size d = 0; d < D; ++d) {
+        m.displacement[D * i + d] = u[static_cast<Eigen::Index>(d)];
+        m.velocity[D * i + d] = v[static_cast<Eigen::Index>(d)];
+      }
+    }
+  }
+
+
+  static Vec3 to_vector(const std::vector<double>& v) {
+    Vec3 r = Vec3::Zero();
+    for (std::size_t d = 0; d < v.size(); ++d) r[static_cast<Eigen::Index>(d)] = v[d];
+    return r;
+  }
+
+  Parameters parameters_;
+  double friction_;
+  Vec3 normal_ = Vec3::Zero(), origin_ = Vec3::Zero();
+  std::vector<Index> points_;
+  int dimension_ = 2;
+  double offset_ = 0, tolerance_ = 0;
+};
+
+const BuiltinRegistration registration([](Registry& r) {
+  r.boundary.add<FrictionalPlane>("frictional_plane");
+});
+
+}  // namespace
+}  // namespace periporo

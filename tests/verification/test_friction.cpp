@@ -1,0 +1,103 @@
+// Coulomb friction against a rigid plane (numerics.md 5.3, issue 5): an elastic block
+// resting on a horizontal frictional plane under gravity tilted by theta (equivalent to
+// an inclined base) slides with a = g (sin theta - mu cos theta) when tan theta > mu and
+// sticks when tan theta < mu. The block is stiff, so its centre of mass moves like a
+// rigid block once the initial settling wave has died down (mass damping would also
+// slow the sliding, so none is used; the comparison is on the mean velocity). Gravity
+// is ramped up smoothly over 0.02 s, before the measurement starts at t1 = 0.05 s.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "periporo/interfaces/integrator.hpp"
+#include "periporo/simulation/model.hpp"
+#include "scene_fixture.hpp"
+
+using namespace periporo;
+
+namespace {
+
+struct Sliding {
+  double acceleration = 0;  // fitted from the mean velocity between t1 and t2
+  double mean_speed = 0;    // |mean v_x| at t2
+  double travel = 0;        // |mean u_x| at t2 (m)
+  double late_travel = 0;   // |change of mean u_x| from t1 to t2 (m)
+  double lift = 0;          // largest gap of the bottom row at t2 (m)
+};
+
+Sliding slide(double theta_deg, double mu) {
+  const double g = 9.81, theta = theta_deg * M_PI / 180;
+  testing::Environment env;
+  const std::string extra =
+      "<regions><region name=\"bottom\"><box lower=\"-1 0\" upper=\"3 0.1\"/></region></regions>\n"
+      "<boundary_conditions>\n"
+      "  <boundary type=\"body_force\" region=\"all\" acceleration=\"" + std::to_string(g * std::sin(theta)) + " " +
+      std::to_string(-g * std::cos(theta)) + "\" time_function=\"smooth_ramp\" ramp_time=\"0.02\"/>\n"
+      "  <boundary type=\"frictional_plane\" region=\"bottom\" point=\"0 0\" normal=\"0 1\" friction=\"" +
+      std::to_string(mu) + "\"/>\n</boundary_conditions>\n";
+  Scene scene = env.build(testing::block_scene(
+      2, {{"upper", "2 0.5"}, {"bulk", "1e8"}, {"shear", "6e7"}, {"stabilization", "0.5"}}, extra));
+  Simulation& sim = *scene.simulation;
+  Model& m = sim.model;
+  sim.integrator->initialize(m);
+  const auto mean_vx = [&] {
+    double s = 0;
+    for (Size i = 0; i < m.point_count(); ++i) s += m.velocity[2 * i];
+    return s / static_cast<double>(m.point_count());
+  };
+  const double t1 = 0.05, t2 = 0.25;
+  const auto mean_ux = [&] {
+    double s = 0;
+    for (Size i = 0; i < m.point_count(); ++i) s += m.displacement[2 * i];
+    return s / static_cast<double>(m.point_count());
+  };
+  double v1 = 0, u1 = 0;
+  while (m.time < t2 - 1e-12) {
+    sim.integrator->step(m, sim.time_step);
+    if (v1 == 0 && m.time >= t1) {
+      v1 = mean_vx();
+      u1 = mean_ux();
+    }
+  }
+  Sliding s;
+  s.acceleration = (mean_vx() - v1) / (m.time - t1);
+  s.mean_speed = std::abs(mean_vx());
+  s.travel = std::abs(mean_ux());
+  s.late_travel = std::abs(mean_ux() - u1);
+  for (Size i = 0; i < m.point_count(); ++i)
+    if (m.reference_position[2 * i + 1] < 0.1)
+      s.lift = std::max(s.lift, m.position[2 * i + 1] - 0.5 * m.spacing);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("a block on a frictional plane slides with g (sin theta - mu cos theta) above atan(mu)") {
+  const double mu = 0.3, g = 9.81;
+  for (const double theta : {25.0, 35.0}) {
+    const Sliding s = slide(theta, mu);
+    const double t = theta * M_PI / 180, expected = g * (std::sin(t) - mu * std::cos(t));
+    INFO("theta " << theta << " deg: a = " << s.acceleration << " m/s^2, analytic " << expected);
+    CHECK(std::abs(s.acceleration - expected) / expected < 0.01);  // measured 0.15-0.33 %
+    CHECK(s.lift < 1e-3);  // stays on the plane
+  }
+}
+
+TEST_CASE("a block on a frictional plane sticks below atan(mu)") {
+  const Sliding s = slide(12.0, 0.3);  // tan 12 deg = 0.21 < 0.3
+  INFO("mean travel " << s.travel << " m (after t1: " << s.late_travel << " m), mean speed " << s.mean_speed << " m/s");
+  // Gravity rises smoothly over 0.02 s (four vertical periods of the block): switched on
+  // at once it would make the contact force oscillate down to zero, and the bottom row
+  // would slip a little at every lift-off. Sticking leaves the undamped elastic shear
+  // oscillation (static shear displacement rho g sin(theta) H^2 / (2 G) ~ 4e-6 m).
+  // Sliding at even 0.01 m/s^2 would travel 2e-4 m between t1 and t2.
+  CHECK(s.travel < 2e-5);        // measured 2.1e-6 m
+  CHECK(s.late_travel < 1e-6);   // measured 5e-8 m
+}
+
+TEST_CASE("a frictionless plane lets the block accelerate at g sin theta") {
+  const Sliding s = slide(20.0, 0.0);
+  const double expected = 9.81 * std::sin(20.0 * M_PI / 180);
+  INFO("a = " << s.acceleration << ", analytic " << expected);
+  CHECK(std::abs(s.acceleration - expected) / expected < 0.02);
+}
