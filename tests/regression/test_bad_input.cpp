@@ -162,3 +162,44 @@ TEST_CASE("a lattice beyond the size limits is refused before it is built") {
              Contains("test.xml:8: <bodies>") && Contains("more than the limit of 5e+07 points: check the spacing"));
   CHECK_THAT(error_of(testing::block_scene(3, {{"ratio", "900"}})), Contains("bonds: check the horizon ratio"));
 }
+
+TEST_CASE("initial stress: unsupported material, stress outside the cone, bad surface") {
+  const std::string geostatic = "<initial_stress type=\"geostatic\" surface=\"1\" K0=\"0.5\"/>\n";
+  CHECK_THAT(error_of(testing::block_scene(2, {}, geostatic)),
+             Contains("test.xml:10: <initial_stress>") && Contains("material 'm' at point") &&
+                 Contains("does not support an initial stress"));
+  const std::map<std::string, std::string> dp = {
+      {"plugin", "drucker_prager"}, {"material", "drucker_prager"},
+      {"material_extra", "cohesion=\"1\" friction_angle=\"30\" dilation_angle=\"0\" matching=\"outer_cone\""}};
+  // K0 = 0.1 is below Rankine's active limit for phi = 30 deg (1/3): plastic at once.
+  CHECK_THAT(error_of(testing::block_scene(2, dp, "<initial_stress type=\"geostatic\" surface=\"1\" K0=\"0.1\"/>\n")),
+             Contains("<initial_stress>") && Contains("lies outside the yield surface"));
+  CHECK_THAT(error_of(testing::block_scene(2, dp, "<initial_stress type=\"geostatic\" surface=\"0 1; 2\" K0=\"0.5\"/>\n")),
+             Contains("<initial_stress>") && Contains("'surface'") && Contains("(x, H) pairs"));
+  CHECK_THAT(error_of(testing::block_scene(2, dp, "<initial_stress type=\"geostatic\" surface=\"1 1; 0 1\" K0=\"0.5\"/>\n")),
+             Contains("x must increase"));
+}
+
+TEST_CASE("pressure: plane or curved, never both or neither") {
+  const std::string region = "<regions><region name=\"ring\"><box lower=\"0 0\" upper=\"0.1 1\"/></region></regions>\n";
+  const auto with = [&](const std::string& attributes) {
+    return error_of(testing::block_scene(
+        2, {}, region + "<boundary_conditions><boundary type=\"pressure\" region=\"ring\" pressure=\"1\" " +
+                   attributes + "/></boundary_conditions>\n"));
+  };
+  CHECK_THAT(with(""), Contains("<boundary>") && Contains("give either 'normal'"));
+  CHECK_THAT(with("normal=\"-1 0\" centre=\"0 0\""), Contains("give either 'normal'"));
+  CHECK_THAT(with("centre=\"5 0.5\""), Contains("'body_side'") && Contains("is required with 'centre'"));
+  CHECK_THAT(with("centre=\"5 0.5\" body_side=\"outside\" radius=\"5\""),
+             Contains("not one layer of a complete ring"));
+}
+
+TEST_CASE("frictional plane: zero normal, negative friction") {
+  const auto with = [&](const std::string& attributes) {
+    return error_of(testing::block_scene(
+        2, {}, "<boundary_conditions><boundary type=\"frictional_plane\" region=\"all\" point=\"0 0\" " +
+                   attributes + "/></boundary_conditions>\n"));
+  };
+  CHECK_THAT(with("normal=\"0 0\" friction=\"0.3\""), Contains("'normal'") && Contains("zero vector"));
+  CHECK_THAT(with("normal=\"0 1\" friction=\"-0.3\""), Contains("'friction'") && Contains("out of range"));
+}
