@@ -19,6 +19,7 @@ add_library(periporo_core SHARED
   periporo/mechanics/stable_time_step.cpp
   periporo/simulation/initial_stress.cpp
   periporo/simulation/model.cpp
+  periporo/simulation/re_reference.cpp
   periporo/simulation/setup_context.cpp
   periporo/simulation/simulation.cpp
   periporo/simulation/step_snapshot.cpp

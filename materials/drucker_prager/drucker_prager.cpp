@@ -106,6 +106,15 @@ std::string DruckerPrager::set_initial_stress(double* s, const Mat3& kirchhoff) 
   return {};
 }
 
+// b^e is kept (it holds the stress); plastic strains are reported from here on:
+// b^e_0 <- b^e, so that C^p = (b^e_0)^1/2 F^T (b^e)^-1 F (b^e_0)^1/2 = 1 at F = 1.
+void DruckerPrager::re_reference_state(double* state, Size count) const {
+  for (Size k = 0; k < count; ++k) {
+    double* s = state + k * state_slots;
+    for (Size c = 0; c < 6; ++c) s[be0_xx + c] = s[be_xx + c];
+  }
+}
+
 void DruckerPrager::update_stress(const StressUpdate& batch) const { update_batch(batch, parameters_); }
 
 bool DruckerPrager::stored_energy(const StressUpdate& batch, double* energy) const {

@@ -28,6 +28,7 @@ class DruckerPrager final : public ConstitutiveModel {
   std::vector<StateVariable> state_layout() const override;
   void initialize_state(double* state, Size count) const override;
   std::string set_initial_stress(double* state, const Mat3& kirchhoff) const override;
+  void re_reference_state(double* state, Size count) const override;
   void update_stress(const StressUpdate& batch) const override;
   bool stored_energy(const StressUpdate& batch, double* energy) const override;
   void yielding_indicator(const StressUpdate& batch, double* indicator) const override;

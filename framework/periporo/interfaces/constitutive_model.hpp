@@ -55,6 +55,11 @@ class ConstitutiveModel {
     return "this material does not support an initial stress";
   }
 
+  // The current configuration becomes the reference (F = 1 from now on): the state must
+  // keep its stress, and may move its reference for reported quantities (plastic
+  // strains). `count` consecutive states of the model's state size.
+  virtual void re_reference_state(double* /*state*/, Size /*count*/) const {}
+
   // Computes P for every point of the batch and advances the state.
   virtual void update_stress(const StressUpdate& batch) const = 0;
 

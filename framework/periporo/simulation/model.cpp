@@ -45,6 +45,7 @@ void Model::prepare() {
                                weighted_volume[i];
   }
   elastic_stabilization_modulus = stabilization_modulus;
+  reference_weighted_volume = weighted_volume;
   for (auto& mat : materials) {
     mat.state_stride = mat.model->state_size();
     mat.state.assign(mat.points.size() * mat.state_stride, 0.0);

@@ -76,6 +76,7 @@ class Model {
   std::vector<double> shape_tensor_inverse;      // K^-1, D*D each
   std::vector<double> stabilization_modulus;     // G_i, this step
   std::vector<double> elastic_stabilization_modulus;  // G_i of the elastic material
+  std::vector<double> reference_weighted_volume;      // m_i = sum_j w |xi|^2 (in G_i)
   std::vector<Mat3> deformation_gradient;        // F at the current step
   std::vector<Mat3> previous_deformation_gradient;
   std::vector<Mat3> piola_stress;                // P

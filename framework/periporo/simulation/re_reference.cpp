@@ -1,0 +1,40 @@
+#include "periporo/simulation/re_reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "periporo/mechanics/force_state.hpp"
+#include "periporo/mechanics/shape_tensor.hpp"
+#include "periporo/simulation/model.hpp"
+
+namespace periporo {
+
+double re_reference(Model& m) {
+  double largest = 0;
+  for (double u : m.displacement) largest = std::max(largest, std::abs(u));
+  m.update_positions();
+  m.reference_position = m.position;
+  std::fill(m.displacement.begin(), m.displacement.end(), 0.0);
+  std::fill(m.velocity.begin(), m.velocity.end(), 0.0);
+  std::fill(m.acceleration.begin(), m.acceleration.end(), 0.0);
+  // K^-1 from the new X; G_i from the new weighted volumes, scaled as in prepare().
+  const std::vector<double> weighted_volume = compute_shape_tensors(m);
+  for (std::size_t i = 0; i < weighted_volume.size(); ++i)
+    if (m.elastic_stabilization_modulus[i] > 0) {
+      const double scale = m.stabilization_modulus[i] / m.elastic_stabilization_modulus[i];
+      m.elastic_stabilization_modulus[i] *= m.reference_weighted_volume[i] / weighted_volume[i];
+      m.stabilization_modulus[i] = scale * m.elastic_stabilization_modulus[i];
+    }
+  m.reference_weighted_volume = weighted_volume;
+  std::fill(m.deformation_gradient.begin(), m.deformation_gradient.end(), Mat3::Identity());
+  std::fill(m.previous_deformation_gradient.begin(), m.previous_deformation_gradient.end(), Mat3::Identity());
+  for (auto& mat : m.materials)
+    if (mat.state_stride > 0) mat.model->re_reference_state(mat.state.data(), mat.points.size());
+  // P at F = 1 from the kept states (a stress update with f = 1 changes no state).
+  m.update_stress(0.0);
+  compute_bond_operator(m);
+  compute_force_density(m);
+  return largest / m.spacing;
+}
+
+}  // namespace periporo
