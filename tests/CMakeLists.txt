@@ -11,6 +11,11 @@ target_compile_definitions(periporo_test_support PUBLIC
   PERIPORO_TEST_PLUGIN_DIR="${PERIPORO_BUILD_PLUGIN_DIR}"
   PERIPORO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 periporo_target_options(periporo_test_support)
+# GCC 12 reports a false -Wmaybe-uninitialized inside libstdc++'s std::function, reached
+# through Catch2's main (std::regex); not our code, and GCC 13 no longer warns.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  set_source_files_properties(support/catch_main.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+endif()
 
 # A plugin with a wrong ABI version, for the loader's refusal test.
 add_library(periporo_wrong_abi MODULE support/wrong_abi_plugin.cpp)
