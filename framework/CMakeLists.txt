@@ -14,6 +14,7 @@ add_library(periporo_core SHARED
   periporo/geometry/lattice.cpp
   periporo/discretization/bond_families.cpp
   periporo/mechanics/shape_tensor.cpp
+  periporo/mechanics/bond_failure.cpp
   periporo/mechanics/deformation_gradient.cpp
   periporo/mechanics/force_state.cpp
   periporo/mechanics/stable_time_step.cpp

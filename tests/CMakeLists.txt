@@ -51,7 +51,8 @@ periporo_test_suite(verification
   verification/test_second_order_work.cpp
   verification/test_verification_problems.cpp
   verification/test_friction.cpp
-  verification/test_re_reference.cpp)
+  verification/test_re_reference.cpp
+  verification/test_bond_failure.cpp)
 target_link_libraries(test_verification PRIVATE periporo_verification)
 periporo_test_suite(regression
   regression/test_determinism.cpp

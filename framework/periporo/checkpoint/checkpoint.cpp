@@ -8,6 +8,8 @@
 
 #include "periporo/base/error.hpp"
 #include "periporo/base/version.hpp"
+#include "periporo/mechanics/bond_failure.hpp"
+#include "periporo/mechanics/shape_tensor.hpp"
 #include "periporo/simulation/simulation.hpp"
 
 namespace periporo {
@@ -94,6 +96,7 @@ void for_each_array(Model& m, Visit&& visit) {
   }
   for (std::size_t k = 0; k < m.materials.size(); ++k)
     visit("material_state_" + std::to_string(k), m.materials[k].state.data(), m.materials[k].state.size());
+  if (m.bond_failure.critical_stretch > 0) visit("bond_weight", m.bonds.weight.data(), m.bonds.weight.size());
 }
 
 }  // namespace
@@ -149,6 +152,13 @@ void restore_checkpoint(Simulation& simulation, const fs::path& file) {
   m.energy.external_work = read_doubles(h5.get(), "external_work", file).at(0);
   m.energy.previous_external_force = read_doubles(h5.get(), "previous_external_force", file);
   m.damping_force = read_doubles(h5.get(), "damping_force", file);
+  if (m.bond_failure.critical_stretch > 0) {  // the broken bonds change the shape tensors
+    mark_detached_points(m);
+    std::vector<Size> singular;
+    compute_shape_tensors(m, singular);
+    m.broken_bonds = 0;
+    for (double w : m.bonds.weight) m.broken_bonds += w == 0.0 ? 1 : 0;
+  }
   m.step = info.step;
   m.time = info.time;
 }

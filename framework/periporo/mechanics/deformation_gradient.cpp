@@ -48,6 +48,10 @@ void record_first(std::atomic<Size>& first, Size i) {
 template <int D>
 PERIPORO_ALWAYS_INLINE void gradient_chunk(Model& m, Size begin, Size end, std::atomic<Size>& first_bad) {
   for (Size i = begin; i < end; ++i) {
+    if (!m.detached.empty() && m.detached[i]) {  // no family: F stays what it was
+      m.deformation_gradient[i] = m.previous_deformation_gradient[i];
+      continue;
+    }
     const Mat<D> F = bond_moment<D>(m, m.position.data(), i) *
                      mat_at<D>(m.shape_tensor_inverse.data(), i);
     const double J = F.determinant();

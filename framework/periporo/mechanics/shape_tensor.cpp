@@ -27,9 +27,10 @@ Mat<D> shape_tensor(const Model& m, Size i) {
 }
 
 template <int D>
-std::vector<double> compute(Model& m) {
+std::vector<double> compute(Model& m, std::vector<Size>* singular) {
   const Size n = m.point_count();
   std::vector<double> weighted_volume(n);
+  std::vector<char> bad(n, 0);
   std::atomic<Size> first_bad{n};
   parallel_for_chunks(n, [&](Size begin, Size end) {
     for (Size i = begin; i < end; ++i) {
@@ -39,6 +40,8 @@ std::vector<double> compute(Model& m) {
       Eigen::SelfAdjointEigenSolver<Mat<D>> eig(K, Eigen::EigenvaluesOnly);
       const double lo = eig.eigenvalues()(0), hi = eig.eigenvalues()(D - 1);
       if (!(lo > 1e-10 * hi) || !(hi > 0)) {
+        bad[i] = 1;
+        mat_at<D>(m.shape_tensor_inverse.data(), i) = Mat<D>::Zero();
         Size seen = first_bad.load();
         while (i < seen && !first_bad.compare_exchange_weak(seen, i)) {
         }
@@ -47,6 +50,12 @@ std::vector<double> compute(Model& m) {
       mat_at<D>(m.shape_tensor_inverse.data(), i) = K.inverse();
     }
   });
+  if (singular) {
+    singular->clear();
+    for (Size i = 0; i < n; ++i)
+      if (bad[i]) singular->push_back(i);
+    return weighted_volume;
+  }
   if (first_bad.load() < n) {
     const Size i = first_bad.load();
     std::ostringstream msg;
@@ -63,7 +72,11 @@ std::vector<double> compute(Model& m) {
 }  // namespace
 
 std::vector<double> compute_shape_tensors(Model& model) {
-  return model.dimension == 2 ? compute<2>(model) : compute<3>(model);
+  return model.dimension == 2 ? compute<2>(model, nullptr) : compute<3>(model, nullptr);
+}
+
+std::vector<double> compute_shape_tensors(Model& model, std::vector<Size>& singular) {
+  return model.dimension == 2 ? compute<2>(model, &singular) : compute<3>(model, &singular);
 }
 
 }  // namespace periporo

@@ -3,6 +3,8 @@
 
 #include <vector>
 
+#include "periporo/base/types.hpp"
+
 namespace periporo {
 
 class Model;
@@ -11,5 +13,8 @@ class Model;
 // A point whose shape tensor is singular (too few or collinear bonds) is an input error
 // naming the point.
 std::vector<double> compute_shape_tensors(Model& model);
+// The same, but singular points are returned (increasing) instead of refused; their
+// K^-1 is set to zero. Used after bond failure.
+std::vector<double> compute_shape_tensors(Model& model, std::vector<Size>& singular);
 
 }  // namespace periporo

@@ -76,7 +76,7 @@ class SceneReader : private ElementReader {
                                         std::string(root.name()) + ">");
     expect_children(root, {"plugins", "discretization", "influence", "neighbor_search",
                            "stabilization", "materials", "bodies", "regions", "integrator",
-                           "boundary_conditions", "outputs", "checkpoint", "initial_stress"});
+                           "boundary_conditions", "outputs", "checkpoint", "initial_stress", "bond_failure"});
     const Parameters p = params(root, scene_schema::root());
     dimension_ = static_cast<int>(p.integer("dimension"));
     title_ = p.has("title") ? p.string("title") : "";
@@ -104,6 +104,11 @@ class SceneReader : private ElementReader {
                                                      where(doc_.root()), dimension_);
     m.stabilization.coefficient = sp.real("coefficient");
     m.stabilization.yielding_factor = sp.real("yielding_factor");
+
+    if (const auto failure = doc_.root().child("bond_failure")) {
+      expect_children(failure, {});
+      m.bond_failure.critical_stretch = params(failure, scene_schema::bond_failure()).real("critical_stretch");
+    }
   }
 
   void read_materials(Model& m) {
@@ -456,6 +461,8 @@ std::vector<SceneElementDoc> scene_element_docs() {
        none()},
       {"periporo/initial_stress", "In-situ stress at t = 0, encoded in each material's state "
                                   "(materials without initial-stress support refuse it).", initial_stress()},
+      {"periporo/bond_failure", "Optional bond failure by critical stretch (bonds break for good; a "
+                                "point left without bonds in enough directions stops the run).", bond_failure()},
       {"periporo/checkpoint", "Periodic HDF5 checkpoints of the complete state (optional; a run "
                               "also checkpoints on SIGINT/SIGTERM and when it fails).", checkpoint()},
   };

@@ -118,6 +118,14 @@ ParameterSchema initial_stress() {
   return s;
 }
 
+ParameterSchema bond_failure() {
+  ParameterSchema s;
+  s.real("critical_stretch", "", "Critical bond stretch s_c: a bond with |y|/|xi| - 1 > s_c breaks for "
+                                 "good (weight 0 in the shape tensor, force state and stabilisation).")
+      .positive();
+  return s;
+}
+
 ParameterSchema none() { return {}; }
 
 }  // namespace periporo::scene_schema

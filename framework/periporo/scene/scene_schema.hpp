@@ -17,6 +17,7 @@ ParameterSchema polygon();
 ParameterSchema ball();
 ParameterSchema checkpoint();
 ParameterSchema initial_stress();
+ParameterSchema bond_failure();
 ParameterSchema none();  // for <union>, <difference> and section elements
 
 }  // namespace periporo::scene_schema

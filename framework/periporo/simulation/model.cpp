@@ -1,5 +1,7 @@
 #include "periporo/simulation/model.hpp"
 
+#include "periporo/mechanics/bond_failure.hpp"
+
 #include <limits>
 
 #include "periporo/base/parallel.hpp"
@@ -73,6 +75,7 @@ StressUpdate batch_of(Model& m, MaterialBinding& mat, Size begin, Size end, doub
 }  // namespace
 
 void Model::compute_internal_force(double dt) {
+  if (bond_failure.critical_stretch > 0) break_stretched_bonds(*this);
   std::swap(previous_deformation_gradient, deformation_gradient);
   compute_deformation_gradient(*this);
   update_stress(dt);

@@ -50,6 +50,11 @@ struct Stabilization {
   double yielding_factor = 1;  // factor on G_i where the material yields
 };
 
+// Optional bond failure (mechanics/bond_failure.hpp): critical stretch s_c; 0: off.
+struct BondFailure {
+  double critical_stretch = 0;
+};
+
 class Model {
  public:
   // -- configuration --
@@ -57,6 +62,9 @@ class Model {
   double spacing = 0;  // dx
   double horizon = 0;  // delta
   Stabilization stabilization;
+  BondFailure bond_failure;
+  Size broken_bonds = 0;       // bond directions broken so far
+  std::vector<char> detached;  // with bond failure: points left without a usable family
 
   // -- per point, `dimension` components each --
   std::vector<double> reference_position;  // X

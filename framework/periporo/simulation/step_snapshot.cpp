@@ -21,6 +21,14 @@ void StepSnapshot::save(const Model& m) {
   piola_stress_ = m.piola_stress;
   material_states_.resize(m.materials.size());
   for (std::size_t k = 0; k < m.materials.size(); ++k) material_states_[k] = m.materials[k].state;
+  if (m.bond_failure.critical_stretch > 0) {
+    bond_weight_ = m.bonds.weight;
+    shape_tensor_inverse_ = m.shape_tensor_inverse;
+    stabilization_modulus_ = m.stabilization_modulus;
+    elastic_stabilization_modulus_ = m.elastic_stabilization_modulus;
+    detached_ = m.detached;
+    broken_bonds_ = m.broken_bonds;
+  }
   energy_ = m.energy;
   time_ = m.time;
   step_ = m.step;
@@ -37,6 +45,14 @@ void StepSnapshot::restore(Model& m) const {
   m.previous_deformation_gradient = previous_deformation_gradient_;
   m.piola_stress = piola_stress_;
   for (std::size_t k = 0; k < m.materials.size(); ++k) m.materials[k].state = material_states_[k];
+  if (m.bond_failure.critical_stretch > 0) {
+    m.bonds.weight = bond_weight_;
+    m.shape_tensor_inverse = shape_tensor_inverse_;
+    m.stabilization_modulus = stabilization_modulus_;
+    m.elastic_stabilization_modulus = elastic_stabilization_modulus_;
+    m.detached = detached_;
+    m.broken_bonds = broken_bonds_;
+  }
   m.energy = energy_;
   m.time = time_;
   m.step = step_;

@@ -20,6 +20,10 @@ class StepSnapshot {
   std::vector<double> displacement_, velocity_, acceleration_, force_density_, body_force_, damping_force_;
   std::vector<Mat3> deformation_gradient_, previous_deformation_gradient_, piola_stress_;
   std::vector<std::vector<double>> material_states_;
+  std::vector<double> bond_weight_, shape_tensor_inverse_;  // only with bond failure
+  std::vector<double> stabilization_modulus_, elastic_stabilization_modulus_;
+  std::vector<char> detached_;
+  Size broken_bonds_ = 0;
   EnergyLedger energy_;
   double time_ = 0;
   long step_ = 0;

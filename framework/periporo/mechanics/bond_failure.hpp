@@ -1,0 +1,27 @@
+// Optional bond failure by critical stretch (the prototype microelastic brittle
+// criterion of Silling and Askari 2005, applied to the bonds of the correspondence
+// families): a bond whose stretch |y| / |xi| - 1 exceeds s_c breaks for good. A broken
+// bond gets weight 0, so the shape tensor, the deformation gradient, the force state
+// and the stabilisation of both its points no longer see it; the shape tensors of the
+// points that lost bonds are recomputed in the same step. Both directions of a pair
+// break together (their stretch is the same number).
+#pragma once
+
+#include "periporo/base/types.hpp"
+
+namespace periporo {
+
+class Model;
+
+// Breaks the bonds stretched beyond model.bond_failure.critical_stretch at the current
+// positions and returns how many bond directions broke. A point left without bonds in
+// enough directions for a shape tensor is detached: all its bonds break, its F and
+// stress freeze, it carries no internal force and moves on as a free particle (under
+// body forces, and frictional_plane if its region holds it). Shape tensors of the
+// points that lost bonds are recomputed.
+Size break_stretched_bonds(Model& m);
+
+// After a restart: model.detached from the bond weights (a point with no intact bond).
+void mark_detached_points(Model& m);
+
+}  // namespace periporo
