@@ -12,4 +12,12 @@ cmake --build "$build" -j "$(nproc)"
 cd "$build"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-ctest --output-on-failure -j "$(nproc)" "$@"
+# The example-1 regression (10 000 steps of plastic flow) takes 4-6 minutes under the
+# sanitizers and runs no code that the smaller plasticity, pressure and footing tests do
+# not; it is left to the plain test run to keep CI near 20 minutes. PERIPORO_SANITIZE_ALL=1
+# runs it too.
+if [ "${PERIPORO_SANITIZE_ALL:-0}" = 1 ]; then
+  ctest --output-on-failure -j "$(nproc)" "$@"
+else
+  ctest --output-on-failure -j "$(nproc)" -E "example 1: peak near" "$@"
+fi
