@@ -2,6 +2,7 @@ configure_file(periporo/base/version.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/version
 
 add_library(periporo_core SHARED
   periporo/base/error.cpp
+  periporo/base/expression.cpp
   periporo/base/parameters.cpp
   periporo/base/registry.cpp
   periporo/base/schedule.cpp
@@ -23,9 +24,11 @@ add_library(periporo_core SHARED
   periporo/simulation/re_reference.cpp
   periporo/simulation/setup_context.cpp
   periporo/simulation/simulation.cpp
+  periporo/simulation/stage.cpp
   periporo/simulation/step_snapshot.cpp
   periporo/scene/xml_document.cpp
   periporo/scene/scene_schema.cpp
+  periporo/scene/scene_parameters.cpp
   periporo/scene/element_reader.cpp
   periporo/scene/scene_builder.cpp
   periporo/scene/material_point_file.cpp

@@ -82,6 +82,12 @@ void write_number(hid_t file, const std::string& name, double value) { write_dou
 template <class Visit>
 void for_each_array(Model& m, Visit&& visit) {
   auto tensors = [](std::vector<Mat3>& v) { return std::pair<double*, std::size_t>(v.data()->data(), 9 * v.size()); };
+  // The reference geometry too: a stage may have re-referenced the body.
+  visit("reference_position", m.reference_position.data(), m.reference_position.size());
+  visit("shape_tensor_inverse", m.shape_tensor_inverse.data(), m.shape_tensor_inverse.size());
+  visit("reference_weighted_volume", m.reference_weighted_volume.data(), m.reference_weighted_volume.size());
+  visit("elastic_stabilization_modulus", m.elastic_stabilization_modulus.data(), m.elastic_stabilization_modulus.size());
+  visit("stabilization_modulus", m.stabilization_modulus.data(), m.stabilization_modulus.size());
   visit("displacement", m.displacement.data(), m.displacement.size());
   visit("velocity", m.velocity.data(), m.velocity.size());
   visit("acceleration", m.acceleration.data(), m.acceleration.size());
@@ -152,10 +158,8 @@ void restore_checkpoint(Simulation& simulation, const fs::path& file) {
   m.energy.external_work = read_doubles(h5.get(), "external_work", file).at(0);
   m.energy.previous_external_force = read_doubles(h5.get(), "previous_external_force", file);
   m.damping_force = read_doubles(h5.get(), "damping_force", file);
-  if (m.bond_failure.critical_stretch > 0) {  // the broken bonds change the shape tensors
+  if (m.bond_failure.critical_stretch > 0) {  // (the shape tensors with broken bonds are restored above)
     mark_detached_points(m);
-    std::vector<Size> singular;
-    compute_shape_tensors(m, singular);
     m.broken_bonds = 0;
     for (double w : m.bonds.weight) m.broken_bonds += w == 0.0 ? 1 : 0;
   }

@@ -37,15 +37,18 @@ class ElementReader {
 
   // A component from the element's `type` attribute; its other attributes are validated
   // against the component's schema (returned in *out if asked).
+  // `common` names attributes that the caller reads itself (besides `type`).
   template <class Base>
   std::unique_ptr<Base> create(const Factory<Base>& factory, const pugi::xml_node& n,
-                               Parameters* out = nullptr) const {
+                               Parameters* out = nullptr, const std::vector<std::string>& common = {}) const {
     const std::string type = n.attribute("type").value();
     if (type.empty())
       throw InputError(where(n), "missing attribute 'type'; known " + factory.kind() +
                                      " types: " + join_names(factory.names()));
     const auto& entry = factory.find(type, where(n));
-    Parameters p = params(n, entry.schema, {"type"});
+    std::vector<std::string> ignored = common;
+    ignored.push_back("type");
+    Parameters p = params(n, entry.schema, ignored);
     auto object = entry.create(p);
     if (out) *out = std::move(p);
     return object;

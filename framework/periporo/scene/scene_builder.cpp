@@ -13,6 +13,7 @@
 #include "periporo/mechanics/stable_time_step.hpp"
 #include "periporo/plugin/plugin_loader.hpp"
 #include "periporo/scene/element_reader.hpp"
+#include "periporo/scene/scene_parameters.hpp"
 #include "periporo/scene/scene_schema.hpp"
 #include "periporo/scene/xml_document.hpp"
 #include "periporo/simulation/initial_stress.hpp"
@@ -55,6 +56,8 @@ class SceneReader : private ElementReader {
     m.prepare();
     read_initial_stress(m);
     read_integrator(*sim);
+    read_stages(*sim);
+    read_events(*sim);
     read_outputs(*sim);
     read_checkpoint(*sim);
     Scene scene;
@@ -76,7 +79,8 @@ class SceneReader : private ElementReader {
                                         std::string(root.name()) + ">");
     expect_children(root, {"plugins", "discretization", "influence", "neighbor_search",
                            "stabilization", "materials", "bodies", "regions", "integrator",
-                           "boundary_conditions", "outputs", "checkpoint", "initial_stress", "bond_failure"});
+                           "boundary_conditions", "outputs", "checkpoint", "initial_stress", "bond_failure",
+                           "parameters", "stages", "events"});
     const Parameters p = params(root, scene_schema::root());
     dimension_ = static_cast<int>(p.integer("dimension"));
     title_ = p.has("title") ? p.string("title") : "";
@@ -311,9 +315,13 @@ class SceneReader : private ElementReader {
     expect_children(section, {"boundary"});
     const SetupContext context(m, regions_);
     for (const auto& n : section.children("boundary")) {
-      auto bc = create(registry_.boundary, n);
+      auto bc = create(registry_.boundary, n, nullptr, {"name"});
       bc->bind(context);
+      const std::string name = n.attribute("name").value();
+      if (!name.empty() && std::find(m.boundary_names.begin(), m.boundary_names.end(), name) != m.boundary_names.end())
+        throw InputError(where(n), "boundary condition name '" + name + "' is used twice");
       m.boundaries.push_back(std::move(bc));
+      m.boundary_names.push_back(name);
     }
   }
 
@@ -325,6 +333,7 @@ class SceneReader : private ElementReader {
     GeostaticStress field;
     field.k0 = p.real("K0");
     field.gravity = p.real("gravity");
+    field.water_density = p.real("water_density");
     const auto& surface = p.real_list("surface");
     if (surface.size() == 1) {
       field.surface = {{0.0, surface[0]}};
@@ -342,29 +351,103 @@ class SceneReader : private ElementReader {
     if (!complaint.empty()) throw InputError(p.where(), complaint);
   }
 
-  void read_integrator(Simulation& sim) {
-    const auto n = required_child("integrator");
+  // An <integrator> element: the integrator, the span it runs (end_time) and its step.
+  struct TimeStepping {
+    std::unique_ptr<Integrator> integrator;
+    double end_time = 0;
+    double time_step = 0;
+    std::string origin;  // "scene ..." or "auto ..."
+  };
+
+  TimeStepping read_time_stepping(const pugi::xml_node& n, const Model& m) const {
     expect_children(n, {});
     Parameters p;
-    sim.integrator = create(registry_.integrator, n, &p);
-    sim.end_time = p.real("end_time");
-    const double estimate = stable_time_step(sim.model);
+    TimeStepping ts;
+    ts.integrator = create(registry_.integrator, n, &p);
+    ts.end_time = p.real("end_time");
+    const double estimate = stable_time_step(m);
     if (p.is_auto("time_step")) {
       // The largest step not above safety x estimate that divides end_time exactly.
       const double bound = p.real("safety_factor") * estimate;
-      const double steps = sim.end_time > 0 ? std::ceil(sim.end_time / bound - 1e-12) : 1.0;
-      sim.time_step = sim.end_time > 0 ? sim.end_time / steps : bound;
+      const double steps = ts.end_time > 0 ? std::ceil(ts.end_time / bound - 1e-12) : 1.0;
+      ts.time_step = ts.end_time > 0 ? ts.end_time / steps : bound;
       std::ostringstream s;
       s << "auto: <= " << p.real("safety_factor") << " x stable estimate " << estimate << " s";
-      sim.time_step_origin = s.str();
+      ts.origin = s.str();
     } else {
-      sim.time_step = p.real("time_step");
+      ts.time_step = p.real("time_step");
       std::ostringstream s;
       s << "scene (stable estimate " << estimate << " s)";
-      sim.time_step_origin = s.str();
+      ts.origin = s.str();
     }
-    if (!(sim.time_step > 0) || !std::isfinite(sim.time_step))
+    if (!(ts.time_step > 0) || !std::isfinite(ts.time_step))
       throw InputError(where(n), "the time step is not a positive finite number");
+    return ts;
+  }
+
+  void read_integrator(Simulation& sim) {
+    TimeStepping ts = read_time_stepping(required_child("integrator"), sim.model);
+    sim.integrator = std::move(ts.integrator);
+    sim.end_time = ts.end_time;
+    sim.time_step = ts.time_step;
+    sim.time_step_origin = ts.origin;
+  }
+
+  void read_stages(Simulation& sim) {
+    const auto section = doc_.root().child("stages");
+    if (!section) return;
+    expect_children(section, {"stage"});
+    params(section, scene_schema::none());
+    for (const auto& n : section.children("stage")) {
+      expect_children(n, {"integrator"});
+      const Parameters p = params(n, scene_schema::stage());
+      const auto integrator = n.child("integrator");
+      if (!integrator) throw InputError(where(n), "a <stage> needs an <integrator> child (its end_time is the stage's duration)");
+      TimeStepping ts = read_time_stepping(integrator, sim.model);
+      if (!(ts.end_time > 0)) throw InputError(where(integrator), "a stage's end_time (its duration) must be positive");
+      Stage stage;
+      stage.name = p.string("name");
+      for (const auto& other : sim.stages)
+        if (other.name == stage.name) p.fail("name", "stage '" + stage.name + "' is defined twice");
+      stage.integrator = std::move(ts.integrator);
+      stage.duration = ts.end_time;
+      stage.time_step = ts.time_step;
+      stage.time_step_origin = ts.origin;
+      stage.re_reference = p.boolean("re_reference");
+      stage.equilibrium_tolerance = p.real("equilibrium_tolerance");
+      stage.where = where(n).describe();
+      sim.stages.push_back(std::move(stage));
+    }
+    if (sim.stages.empty()) throw InputError(where(section), "<stages> holds no <stage>");
+  }
+
+  void read_events(Simulation& sim) {
+    const auto section = doc_.root().child("events");
+    if (!section) return;
+    expect_children(section, {"event"});
+    params(section, scene_schema::none());
+    double first = 0;
+    for (const auto& s : sim.stages) first -= s.duration;
+    for (const auto& n : section.children("event")) {
+      const Parameters p = params(n, scene_schema::event());
+      Event e;
+      e.time = p.real("time");
+      e.remove_boundary = p.string("remove_boundary");
+      e.where = where(n).describe();
+      const auto& names = sim.model.boundary_names;
+      if (std::find(names.begin(), names.end(), e.remove_boundary) == names.end()) {
+        std::vector<std::string> known;
+        for (const auto& b : names)
+          if (!b.empty()) known.push_back(b);
+        p.fail("remove_boundary", "no boundary condition is named '" + e.remove_boundary + "'; named ones: " +
+                                      (known.empty() ? "(none: give a <boundary> a name attribute)" : join(known)));
+      }
+      for (const auto& other : sim.events)
+        if (other.remove_boundary == e.remove_boundary) p.fail("remove_boundary", "'" + e.remove_boundary + "' is removed twice");
+      if (e.time > sim.end_time) p.fail("time", "is after the end of the run (end_time " + std::to_string(sim.end_time) + " s)");
+      if (e.time < first) p.fail("time", "is before the first stage begins (t = " + std::to_string(first) + " s)");
+      sim.events.push_back(e);
+    }
   }
 
   void read_outputs(Simulation& sim) {
@@ -424,6 +507,7 @@ class SceneReader : private ElementReader {
 Scene build(XmlDocument doc, Registry& registry, PluginLoader& plugins,
             const SceneOptions& options, const fs::path& base) {
   for (const auto& o : options.overrides) doc.apply_override(o);
+  expand_scene_parameters(doc);
   return SceneReader(doc, registry, plugins, base, options).read();
 }
 
@@ -461,6 +545,13 @@ std::vector<SceneElementDoc> scene_element_docs() {
        none()},
       {"periporo/initial_stress", "In-situ stress at t = 0, encoded in each material's state "
                                   "(materials without initial-stress support refuse it).", initial_stress()},
+      {"periporo/stages/stage", "A preparatory stage before t = 0 with its own <integrator> child (whose end_time "
+                                "is the stage's duration), e.g. damped equilibration under gravity. Stages run in "
+                                "order on negative times; outputs begin at t = 0.", stage()},
+      {"periporo/boundary_conditions/boundary", "Attributes that every boundary condition takes besides "
+                                                "those of its type.", boundary_common()},
+      {"periporo/events/event", "A change of the scene at a given time: removes a named boundary condition (give "
+                                "the <boundary> a name attribute).", event()},
       {"periporo/bond_failure", "Optional bond failure by critical stretch (bonds break for good; a "
                                 "point left without bonds in enough directions stops the run).", bond_failure()},
       {"periporo/checkpoint", "Periodic HDF5 checkpoints of the complete state (optional; a run "

@@ -115,6 +115,38 @@ ParameterSchema initial_stress() {
                               "The vertical axis is y in 2D, z in 3D.");
   s.real("K0", "", "Coefficient of earth pressure at rest, sigma_h / sigma_v.").positive();
   s.real("gravity", "m/s^2", "g used for the overburden (match the body force).").positive().default_value("9.81");
+  s.real("water_density", "kg/m^3", "Pore water with its table at the ground surface (undrained total-stress "
+                                    "analysis): K0 acts on effective stresses, sigma_h = K0 (sigma_v + u) - u, "
+                                    "u = rho_w g depth; 0: dry.")
+      .non_negative()
+      .default_value("0");
+  return s;
+}
+
+ParameterSchema stage() {
+  ParameterSchema s;
+  s.string("name", "Stage name, for the log and stages.csv.");
+  s.boolean("re_reference", "At its end the deformed configuration becomes the reference (u = v = 0, F = 1, "
+                            "stresses kept; numerics.md 5.4).")
+      .default_value("false");
+  s.real("equilibrium_tolerance", "", "Largest accepted out-of-balance ratio |rho a - d| / |b| (RMS) at its end; "
+                                      "0: report it only.")
+      .non_negative()
+      .default_value("0");
+  return s;
+}
+
+ParameterSchema boundary_common() {
+  ParameterSchema s;
+  s.string("name", "Name by which an <event> can remove this condition (unique).").optional();
+  return s;
+}
+
+ParameterSchema event() {
+  ParameterSchema s;
+  s.real("time", "s", "When it happens: before the first step that starts at or after this time (stages run "
+                      "on negative times).");
+  s.string("remove_boundary", "Name of the boundary condition it removes (for instance a retaining support).");
   return s;
 }
 

@@ -18,6 +18,9 @@ ParameterSchema ball();
 ParameterSchema checkpoint();
 ParameterSchema initial_stress();
 ParameterSchema bond_failure();
+ParameterSchema stage();
+ParameterSchema event();
+ParameterSchema boundary_common();
 ParameterSchema none();  // for <union>, <difference> and section elements
 
 }  // namespace periporo::scene_schema

@@ -23,7 +23,9 @@ Mat3 GeostaticStress::kirchhoff(const Model& m, Index point) const {
   const int vertical = D - 1;
   const double depth = std::max(0.0, surface_height(X[0]) - X[vertical]);
   const double sigma_v = -m.density[point] * gravity * depth;
-  Mat3 tau = Mat3::Identity() * (k0 * sigma_v);  // plane strain: sigma_zz = K0 sigma_v too
+  const double pore_pressure = water_density * gravity * depth;
+  // plane strain: sigma_zz = sigma_h too
+  Mat3 tau = Mat3::Identity() * (k0 * (sigma_v + pore_pressure) - pore_pressure);
   tau(vertical, vertical) = sigma_v;
   return tau;  // J = 1 in the in-situ reference: tau = sigma
 }

@@ -16,9 +16,13 @@ class Model;
 // the ground surface H(x) (zero above it), sigma_h = K0 sigma_v on the horizontal axes.
 // The vertical axis is y in 2D and z in 3D; H(x) is piecewise linear through
 // `surface` (x, H) pairs sorted by x, constant beyond its ends.
+// With water_density > 0 the field is the total stress of a saturated soil with a water
+// table at the ground surface (an undrained total-stress analysis): pore pressure
+// u = rho_w g depth, K0 acts on the effective stresses, sigma_h = K0 (sigma_v + u) - u.
 struct GeostaticStress {
   double gravity = 9.81;  // m/s^2
   double k0 = 0.5;
+  double water_density = 0;  // kg/m^3; 0: dry (sigma_h = K0 sigma_v)
   std::vector<std::pair<double, double>> surface;  // (x, H)
 
   double surface_height(double x) const;

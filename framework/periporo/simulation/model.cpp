@@ -53,10 +53,29 @@ void Model::prepare() {
     mat.state.assign(mat.points.size() * mat.state_stride, 0.0);
     if (mat.state_stride > 0) mat.model->initialize_state(mat.state.data(), mat.points.size());
   }
+  classify_boundaries();
+}
+
+void Model::classify_boundaries() {
+  boundary_names.resize(boundaries.size());
+  has_force_boundaries_ = has_motion_boundaries_ = false;
   for (const auto& bc : boundaries) {
     has_force_boundaries_ = has_force_boundaries_ || bc->applies_force();
     has_motion_boundaries_ = has_motion_boundaries_ || bc->prescribes_motion();
   }
+}
+
+bool Model::remove_boundary(const std::string& name) {
+  for (std::size_t k = 0; k < boundaries.size(); ++k) {
+    if (name.empty() || boundary_names[k] != name) continue;
+    boundaries.erase(boundaries.begin() + static_cast<std::ptrdiff_t>(k));
+    boundary_names.erase(boundary_names.begin() + static_cast<std::ptrdiff_t>(k));
+    classify_boundaries();
+    // Without force boundaries compute_body_force leaves b alone: clear what they added.
+    if (!has_force_boundaries_) std::fill(body_force.begin(), body_force.end(), 0.0);
+    return true;
+  }
+  return false;
 }
 
 namespace {

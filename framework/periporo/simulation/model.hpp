@@ -93,6 +93,7 @@ class Model {
   BondFamilies bonds;
   std::vector<MaterialBinding> materials;
   std::vector<std::unique_ptr<BoundaryCondition>> boundaries;
+  std::vector<std::string> boundary_names;  // parallel to boundaries; "" when unnamed
   std::map<std::string, ExtraField> extra_fields;
   EnergyLedger energy;
 
@@ -120,6 +121,10 @@ class Model {
   // x = X + u for every point.
   void update_positions();
 
+  // Removes the boundary condition of that name (a scene event); false if there is none.
+  // The body force is recomputed by the next compute_body_force.
+  bool remove_boundary(const std::string& name);
+
   // Total kinetic energy, stored (material + stabilisation) energy.
   double kinetic_energy() const;
   double stored_energy() const;
@@ -134,6 +139,7 @@ class Model {
   Vec3 point_vector(const std::vector<double>& field, Index i) const;
 
  private:
+  void classify_boundaries();
   bool has_force_boundaries_ = false;
   bool has_motion_boundaries_ = false;
 };

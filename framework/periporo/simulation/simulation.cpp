@@ -1,10 +1,12 @@
 #include "periporo/simulation/simulation.hpp"
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 #include "periporo/base/error.hpp"
 #include "periporo/checkpoint/checkpoint.hpp"
+#include "periporo/simulation/re_reference.hpp"
 
 namespace periporo {
 
@@ -23,6 +25,71 @@ void Simulation::write_due_outputs(bool final_step) {
   for (auto& d : diagnostics) d->update(model);
   for (std::size_t k = 0; k < outputs.size(); ++k)
     if (due[k]) outputs[k].output->write(model);
+}
+
+int Simulation::run_stages(const std::filesystem::path& directory,
+                           const std::function<void(const Progress&)>& progress, const RunControl& control) {
+  std::ofstream csv(directory / "stages.csv");
+  csv << "stage,steps,time_step,kinetic_energy,out_of_balance,re_referenced_spacings\n";
+  double start = 0;
+  for (const auto& s : stages) start -= s.duration;
+  model.time = start;
+  for (auto& stage : stages) {
+    const long steps = static_cast<long>(std::ceil(stage.duration / stage.time_step - 1e-9));
+    const double end = model.time + stage.duration;
+    model.step = 0;
+    const auto fail = [&](const std::string& why) {
+      std::ostringstream msg;
+      msg << stage.where << ": stage '" << stage.name << "' failed at step " << model.step << " (t = " << model.time
+          << " s): " << why << "\nno output was written: outputs begin with the main run at t = 0";
+      throw RunError(msg.str());
+    };
+    try {
+      fire_due_events(events, model, model.time, stage.time_step);
+      stage.integrator->initialize(model);
+      for (long n = 0; n < steps; ++n) {
+        if (control.stop_signal && *control.stop_signal) return *control.stop_signal;
+        // The last step lands on the stage's end exactly (no drift of the time origin).
+        const double dt = n + 1 == steps ? end - model.time : stage.time_step;
+        if (fire_due_events(events, model, model.time, dt)) {
+          model.compute_body_force(model.time);
+          model.assemble_acceleration(model.time);
+        }
+        stage.integrator->step(model, dt);
+        if (progress) progress({stage.name, model.step, steps, model.time, end});
+      }
+    } catch (const RunError& e) {
+      fail(e.what());
+    }
+    model.time = end;
+    StageReport report;
+    report.name = stage.name;
+    report.steps = steps;
+    report.kinetic_energy = model.kinetic_energy();
+    report.out_of_balance = out_of_balance_ratio(model);
+    if (stage.equilibrium_tolerance > 0 && !(report.out_of_balance <= stage.equilibrium_tolerance)) {
+      std::ostringstream why;
+      why << "not in equilibrium at its end: out-of-balance ratio " << report.out_of_balance << " > tolerance "
+          << stage.equilibrium_tolerance << " (kinetic energy " << report.kinetic_energy
+          << " J); lengthen the stage or change its damping";
+      fail(why.str());
+    }
+    if (stage.re_reference) {
+      report.moved = re_reference(model);
+      if (report.moved > 1.0) {
+        std::ostringstream why;
+        why << "it displaced points by " << report.moved
+            << " spacings; re-referencing assumes small equilibration strains (bond families are kept)";
+        fail(why.str());
+      }
+    }
+    csv << stage.name << ',' << report.steps << ',' << stage.time_step << ',' << report.kinetic_energy << ','
+        << report.out_of_balance << ',' << report.moved << '\n';
+    stage_reports.push_back(report);
+  }
+  model.time = 0;
+  model.step = 0;
+  return 0;
 }
 
 int Simulation::run(const std::filesystem::path& directory,
@@ -55,6 +122,13 @@ int Simulation::run(const std::filesystem::path& directory,
         << " s) was written to every output and to " << checkpoint.file;
     throw RunError(msg.str());
   };
+  if (control.resume) {
+    // The events that fired before the checkpoint's step: replay them on the boundary set
+    // (the checkpointed accelerations already include their effect).
+    fire_due_events(events, model, model.time - time_step, time_step);
+  } else if (!stages.empty()) {
+    if (const int signal = run_stages(directory, progress, control)) return signal;
+  }
   if (!control.resume) {
     for (auto& o : outputs) o.output->open(directory);
     try {
@@ -73,6 +147,10 @@ int Simulation::run(const std::filesystem::path& directory,
     }
     for (auto& d : diagnostics) d->before_step(model);
     try {
+      if (fire_due_events(events, model, model.time, time_step)) {
+        model.compute_body_force(model.time);
+        model.assemble_acceleration(model.time);
+      }
       integrator->step(model, time_step);
     } catch (const RunError& e) {
       stop_with_last_good_state(e);  // the integrator left the model at the start of the step
@@ -81,7 +159,7 @@ int Simulation::run(const std::filesystem::path& directory,
     // The final write happens once: write_due_outputs writes when due or final.
     write_due_outputs(last);
     if (checkpoint.periodic && checkpoints.due(model.step, model.time, time_step)) save();
-    if (progress) progress({model.step, steps, model.time, end_time});
+    if (progress) progress({"", model.step, steps, model.time, end_time});
   }
   for (auto& o : outputs) o.output->close();
   return 0;

@@ -13,6 +13,7 @@
 #include "periporo/interfaces/integrator.hpp"
 #include "periporo/interfaces/output.hpp"
 #include "periporo/simulation/model.hpp"
+#include "periporo/simulation/stage.hpp"
 
 namespace periporo {
 
@@ -37,6 +38,7 @@ struct RunControl {
 };
 
 struct Progress {
+  std::string stage;  // empty in the main run
   long step = 0;
   long total_steps = 0;
   double time = 0;
@@ -53,15 +55,23 @@ class Simulation {
   std::vector<ScheduledOutput> outputs;
   std::vector<std::unique_ptr<Diagnostic>> diagnostics;  // only those an output asked for
   CheckpointSettings checkpoint;
+  std::vector<Stage> stages;                // run before t = 0, in order
+  std::vector<Event> events;
+  std::vector<StageReport> stage_reports;   // filled as the stages finish
 
   long total_steps() const;
-  // Opens the outputs in `directory` (which must exist), runs to end_time, closes them.
-  // Returns 0, or the number of the signal that stopped the run (after a checkpoint).
+  // Runs the stages (writing their reports to stages.csv in `directory`, which must
+  // exist), then opens the outputs, runs from t = 0 to end_time and closes them.
+  // Returns 0, or the number of the signal that stopped the run (after a checkpoint; a
+  // signal during a stage stops without one: the stages are rerun from the scene).
   int run(const std::filesystem::path& directory,
           const std::function<void(const Progress&)>& progress = {}, const RunControl& control = {});
 
  private:
   void write_due_outputs(bool final_step);
+  // Returns the signal that interrupted the stages, or 0.
+  int run_stages(const std::filesystem::path& directory, const std::function<void(const Progress&)>& progress,
+                 const RunControl& control);
 };
 
 }  // namespace periporo

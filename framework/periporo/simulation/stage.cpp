@@ -1,0 +1,46 @@
+#include "periporo/simulation/stage.hpp"
+
+#include <cmath>
+
+#include "periporo/base/error.hpp"
+#include "periporo/base/parallel.hpp"
+#include "periporo/simulation/model.hpp"
+
+namespace periporo {
+
+double out_of_balance_ratio(const Model& m) {
+  const Size D = static_cast<Size>(m.dimension);
+  const auto squared = [&](const std::vector<double>& f, Size i) {
+    double s = 0;
+    for (Size d = D * i; d < D * (i + 1); ++d) s += f[d] * f[d];
+    return s * m.volume[i];
+  };
+  // rho a - d is L + b on free components and the support force on prescribed ones
+  // (viscous damping acts in the kicks, not in a).
+  const double residual = deterministic_sum(m.point_count(), [&](Size i) {
+    double s = 0;
+    for (Size d = D * i; d < D * (i + 1); ++d) {
+      const double r = m.density[i] * m.acceleration[d] - (m.damping_force.empty() ? 0.0 : m.damping_force[d]);
+      s += r * r;
+    }
+    return s * m.volume[i];
+  });
+  double reference = deterministic_sum(m.point_count(), [&](Size i) { return squared(m.body_force, i); });
+  if (!(reference > 0)) reference = deterministic_sum(m.point_count(), [&](Size i) { return squared(m.force_density, i); });
+  return reference > 0 ? std::sqrt(residual / reference) : 0.0;
+}
+
+bool fire_due_events(std::vector<Event>& events, Model& m, double t, double dt) {
+  bool any = false;
+  for (auto& e : events) {
+    if (e.fired || e.time > t + 1e-9 * dt) continue;
+    if (!m.remove_boundary(e.remove_boundary))
+      throw RunError(e.where + ": the event at t = " + std::to_string(e.time) + " s finds no boundary condition '" +
+                     e.remove_boundary + "'");
+    e.fired = true;
+    any = true;
+  }
+  return any;
+}
+
+}  // namespace periporo

@@ -1,0 +1,62 @@
+// Stages and events: the parts of a run before and at its start that a scene composes.
+//
+// A stage is a preparatory run with its own integrator (for instance adaptive damping to
+// reach equilibrium under gravity) that ends at t = 0, where the main run begins. Stages
+// run one after another on negative times: with durations T1, T2 the first covers
+// [-T1-T2, -T2), the second [-T2, 0). A stage may end by re-referencing (numerics.md
+// 5.4, step 3: the equilibrated configuration becomes the reference, u = v = 0) and by
+// checking equilibrium. Outputs and checkpoints belong to the main run only.
+//
+// An event changes the scene at a given time: it removes a named boundary condition
+// (for instance the retaining support of a slope at t = 0). Events fire before the first
+// step that starts at or after their time; outputs due at that time show the state
+// before the event.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "periporo/interfaces/integrator.hpp"
+
+namespace periporo {
+
+class Model;
+
+struct Stage {
+  std::string name;
+  std::unique_ptr<Integrator> integrator;
+  double duration = 0;
+  double time_step = 0;
+  std::string time_step_origin;
+  bool re_reference = false;
+  // Largest accepted out-of-balance ratio at the end (0: reported, not checked).
+  double equilibrium_tolerance = 0;
+  std::string where;  // scene location, for messages
+};
+
+// What a stage reached, for the log and for tests.
+struct StageReport {
+  std::string name;
+  long steps = 0;
+  double kinetic_energy = 0;  // at the end of the stage, J (per unit thickness in 2D)
+  double out_of_balance = 0;  // |rho a - d| / |b| (|L| without body force), volume-weighted RMS
+  double moved = 0;           // largest displacement component re-referenced, in spacings
+};
+
+struct Event {
+  double time = 0;
+  std::string remove_boundary;  // name of the boundary condition it removes
+  std::string where;
+  bool fired = false;
+};
+
+// The volume-weighted RMS out-of-balance force density over the RMS body force: at
+// rest and in equilibrium it is 0; supports count with the force that holds them.
+double out_of_balance_ratio(const Model& m);
+
+// Fires the events due before a step starting at time t (with step dt). Returns true if
+// any fired (the caller then recomputes the accelerations).
+bool fire_due_events(std::vector<Event>& events, Model& m, double t, double dt);
+
+}  // namespace periporo
