@@ -8,11 +8,14 @@ add_library(periporo_modules OBJECT
   boundary/prescribed_motion.cpp
   boundary/surface_loads.cpp
   boundary/frictional_plane.cpp
+  boundary/short_range_contact.cpp
   output/point_fields.cpp
   output/vtk_series.cpp
   output/csv_histories.cpp
   output/point_table.cpp
   diagnostics/second_order_work.cpp
+  landslide/landslide_measures.cpp
+  landslide/landslide_output.cpp
 )
 target_include_directories(periporo_modules PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(periporo_modules PUBLIC periporo_core PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

@@ -52,6 +52,12 @@ class FrictionalPlane final : public BoundaryCondition {
   // End of step: the velocity alone (the positions are final).
   void impose_motion(Model& m, double /*t*/) const override { correct(m, 0.0); }
   void correct_drift(Model& m, double /*t*/, double dt) const override { correct(m, dt); }
+  // A point on the plane is held in every direction (normal force, friction).
+  void mark_supported(const Model& m, std::vector<char>& supported) const override {
+    for (Index i : points_)
+      if (gap(m, i) <= tolerance_)
+        for (int d = 0; d < dimension_; ++d) supported[static_cast<Size>(dimension_) * i + static_cast<Size>(d)] = 1;
+  }
 
  private:
   // dt > 0 (after the drift): also put penetrating points back on the plane and take
@@ -59,8 +65,7 @@ class FrictionalPlane final : public BoundaryCondition {
   void correct(Model& m, double dt) const {
     const Size D = static_cast<Size>(dimension_);
     for (Index i : points_) {
-      const Vec3 x = m.point_vector(m.reference_position, i) + m.point_vector(m.displacement, i);
-      const double gap = (x - origin_).dot(normal_) - offset_;
+      const double gap = this->gap(m, i);
       if (gap > tolerance_) continue;
       Vec3 u = m.point_vector(m.displacement, i);
       if (gap < 0 && dt > 0) u -= gap * normal_;  // back onto the plane
@@ -81,6 +86,10 @@ class FrictionalPlane final : public BoundaryCondition {
     }
   }
 
+  double gap(const Model& m, Index i) const {
+    const Vec3 x = m.point_vector(m.reference_position, i) + m.point_vector(m.displacement, i);
+    return (x - origin_).dot(normal_) - offset_;
+  }
 
   static Vec3 to_vector(const std::vector<double>& v) {
     Vec3 r = Vec3::Zero();

@@ -46,6 +46,9 @@ class PrescribedMotion : public BoundaryCondition {
     }
   }
 
+  void mark_supported(const Model& /*m*/, std::vector<char>& supported) const override {
+    for (Index i : points_) supported[static_cast<Size>(dimension_) * i + static_cast<Size>(component_)] = 1;
+  }
   void impose_acceleration(Model& m, double t) const override {
     const double a = acceleration(t);
     for (Index i : points_) m.acceleration[static_cast<Size>(dimension_) * i + static_cast<Size>(component_)] = a;

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <iomanip>
 
-#include "modules/output/resume_files.hpp"
+#include "modules/output/csv_file.hpp"
 #include "periporo/base/registry.hpp"
 #include "periporo/interfaces/output.hpp"
 #include "periporo/simulation/model.hpp"
@@ -11,36 +11,6 @@
 
 namespace periporo {
 namespace {
-
-class CsvFile {
- public:
-  // Continues an existing file: keeps its rows up to `step`, appends after them.
-  void resume(const std::filesystem::path& path, long step) {
-    truncate_csv_after_step(path, step);
-    path_ = path;
-    out_.open(path, std::ios::app);
-    if (!out_) throw RunError("cannot append to " + path.string());
-    out_ << std::setprecision(12);
-  }
-  void open(const std::filesystem::path& path, const std::string& header) {
-    if (std::filesystem::exists(path))
-      throw RunError("refusing to overwrite " + path.string() + " (two outputs share a file name?)");
-    path_ = path;
-    out_.open(path);
-    if (!out_) throw RunError("cannot create " + path.string());
-    out_ << header << "\n" << std::setprecision(12);
-  }
-  std::ofstream& row() { return out_; }
-  void end_row() {
-    out_ << "\n";
-    out_.flush();
-    if (!out_) throw RunError("could not write " + path_.string());
-  }
-
- private:
-  std::filesystem::path path_;
-  std::ofstream out_;
-};
 
 class RegionHistory final : public Output {
  public:

@@ -9,8 +9,10 @@ namespace {
 constexpr double two_pi = 2.0 * std::numbers::pi;
 }
 
+// Ramps start at t = 0: before it (stages run on negative times) they are 0.
 double TimeFunction::value(double t) const {
   const double s = t / ramp_time_;
+  if (s < 0 && (kind_ == Kind::ramp || kind_ == Kind::smooth_ramp)) return 0.0;
   switch (kind_) {
     case Kind::constant: return 1.0;
     case Kind::linear: return t;
@@ -22,6 +24,7 @@ double TimeFunction::value(double t) const {
 
 double TimeFunction::derivative(double t) const {
   const double s = t / ramp_time_;
+  if (s < 0 && (kind_ == Kind::ramp || kind_ == Kind::smooth_ramp)) return 0.0;
   switch (kind_) {
     case Kind::constant: return 0.0;
     case Kind::linear: return 1.0;
@@ -33,7 +36,7 @@ double TimeFunction::derivative(double t) const {
 
 double TimeFunction::second_derivative(double t) const {
   const double s = t / ramp_time_;
-  if (kind_ == Kind::smooth_ramp && s < 1.0)
+  if (kind_ == Kind::smooth_ramp && s >= 0.0 && s < 1.0)
     return two_pi * std::sin(two_pi * s) / (ramp_time_ * ramp_time_);
   return 0.0;
 }

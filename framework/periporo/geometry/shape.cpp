@@ -1,5 +1,7 @@
 #include "periporo/geometry/shape.hpp"
 
+#include <algorithm>
+
 namespace periporo {
 
 void Bounds::include(const Bounds& other) {
@@ -104,6 +106,37 @@ class Difference final : public Shape {
 ShapePtr make_box(const Vec3& lower, const Vec3& upper) {
   return std::make_unique<Box>(lower, upper);
 }
+namespace {
+class Strip final : public Shape {
+ public:
+  Strip(std::vector<Eigen::Vector2d> v, double half_width) : vertices_(std::move(v)), half_width_(half_width) {
+    for (const auto& p : vertices_) {
+      bounds_.lower = bounds_.lower.cwiseMin(Vec3(p.x() - half_width_, p.y() - half_width_, 0));
+      bounds_.upper = bounds_.upper.cwiseMax(Vec3(p.x() + half_width_, p.y() + half_width_, 0));
+    }
+  }
+  bool contains(const Vec3& p) const override {
+    const Eigen::Vector2d q(p.x(), p.y());
+    for (std::size_t k = 0; k + 1 < vertices_.size(); ++k) {
+      const Eigen::Vector2d a = vertices_[k], ab = vertices_[k + 1] - a;
+      const double s = std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      if ((a + s * ab - q).norm() <= half_width_) return true;
+    }
+    return false;
+  }
+  Bounds bounds() const override { return bounds_; }
+
+ private:
+  std::vector<Eigen::Vector2d> vertices_;
+  double half_width_;
+  Bounds bounds_;
+};
+}  // namespace
+
+ShapePtr make_strip(std::vector<Eigen::Vector2d> vertices, double half_width) {
+  return std::make_unique<Strip>(std::move(vertices), half_width);
+}
+
 ShapePtr make_polygon(std::vector<Eigen::Vector2d> vertices) {
   return std::make_unique<Polygon>(std::move(vertices));
 }

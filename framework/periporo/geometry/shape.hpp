@@ -1,5 +1,5 @@
 // Solid geometry for building lattices and selecting regions: boxes, polygons,
-// circles (spheres in 3D), and their unions and differences.
+// strips along polylines, circles (spheres in 3D), and their unions and differences.
 #pragma once
 
 #include <memory>
@@ -30,6 +30,9 @@ using ShapePtr = std::unique_ptr<Shape>;
 ShapePtr make_box(const Vec3& lower, const Vec3& upper);
 // Closed polygon in the x-y plane (2D only); vertices in order, either orientation.
 ShapePtr make_polygon(std::vector<Eigen::Vector2d> vertices);
+// Points within half_width of an open polyline in the x-y plane (2D only): a skin along
+// a surface, e.g. the face of a slope.
+ShapePtr make_strip(std::vector<Eigen::Vector2d> vertices, double half_width);
 // Disk (2D) or ball (3D).
 ShapePtr make_ball(const Vec3& centre, double radius);
 ShapePtr make_union(std::vector<ShapePtr> parts);

@@ -31,6 +31,11 @@ class BoundaryCondition {
   // After the accelerations are assembled: overwrite prescribed acceleration components.
   virtual void impose_acceleration(Model& /*model*/, double /*t*/) const {}
 
+  // Marks (sets to 1) the degrees of freedom, D per point, that this condition holds at
+  // present (prescribed components; points in contact): their force balance includes a
+  // support force that the model does not store. For the equilibrium check of stages.
+  virtual void mark_supported(const Model& /*model*/, std::vector<char>& /*supported*/) const {}
+
   virtual bool prescribes_motion() const { return false; }
   virtual bool applies_force() const { return false; }
 };

@@ -108,6 +108,7 @@ class SceneReader : private ElementReader {
                                                      where(doc_.root()), dimension_);
     m.stabilization.coefficient = sp.real("coefficient");
     m.stabilization.yielding_factor = sp.real("yielding_factor");
+    m.stabilization.shear_modulus = sp.string("modulus") == "shear";
 
     if (const auto failure = doc_.root().child("bond_failure")) {
       expect_children(failure, {});
@@ -160,6 +161,18 @@ class SceneReader : private ElementReader {
       for (std::size_t k = 0; k < v.size(); k += 2) vertices.emplace_back(v[k], v[k + 1]);
       return make_polygon(std::move(vertices));
     }
+    if (kind == "strip") {
+      if (dimension_ != 2) throw InputError(where(n), "<strip> is available in 2D scenes only");
+      const Parameters p = params(n, scene_schema::strip());
+      const auto& v = p.real_list("points");
+      if (v.size() % 2 != 0 || v.size() < 4) p.fail("points", "needs at least two vertices given as x y pairs");
+      std::vector<Eigen::Vector2d> vertices;
+      for (std::size_t k = 0; k < v.size(); k += 2) {
+        vertices.emplace_back(v[k], v[k + 1]);
+        if (k > 0 && vertices.back() == vertices[vertices.size() - 2]) p.fail("points", "repeats a vertex");
+      }
+      return make_strip(std::move(vertices), 0.5 * p.real("width"));
+    }
     if (kind == "circle" || kind == "sphere") {
       if ((kind == "circle") != (dimension_ == 2))
         throw InputError(where(n), "<" + kind + "> is for " + (kind == "circle" ? "2D" : "3D") +
@@ -194,7 +207,7 @@ class SceneReader : private ElementReader {
   }
 
   static std::vector<std::string> shape_names() {
-    return {"box", "polygon", "circle", "sphere", "union", "difference"};
+    return {"box", "polygon", "strip", "circle", "sphere", "union", "difference"};
   }
 
   void read_bodies_and_lattice(Model& m) {
@@ -317,11 +330,8 @@ class SceneReader : private ElementReader {
     for (const auto& n : section.children("boundary")) {
       auto bc = create(registry_.boundary, n, nullptr, {"name"});
       bc->bind(context);
-      const std::string name = n.attribute("name").value();
-      if (!name.empty() && std::find(m.boundary_names.begin(), m.boundary_names.end(), name) != m.boundary_names.end())
-        throw InputError(where(n), "boundary condition name '" + name + "' is used twice");
       m.boundaries.push_back(std::move(bc));
-      m.boundary_names.push_back(name);
+      m.boundary_names.push_back(n.attribute("name").value());
     }
   }
 
@@ -540,6 +550,7 @@ std::vector<SceneElementDoc> scene_element_docs() {
                                   "lies in the union of its shapes. 'all' is predefined.", region()},
       {"box", "Shape: axis-aligned box.", box()},
       {"polygon", "Shape: closed polygon (2D).", polygon()},
+      {"strip", "Shape: the points within width/2 of an open polyline (2D), e.g. a skin along a slope face.", strip()},
       {"circle / sphere", "Shape: disk (2D) or ball (3D).", ball()},
       {"union / difference", "Shape: union of the child shapes; first child minus the others.",
        none()},
@@ -549,7 +560,8 @@ std::vector<SceneElementDoc> scene_element_docs() {
                                 "is the stage's duration), e.g. damped equilibration under gravity. Stages run in "
                                 "order on negative times; outputs begin at t = 0.", stage()},
       {"periporo/boundary_conditions/boundary", "Attributes that every boundary condition takes besides "
-                                                "those of its type.", boundary_common()},
+                                                "those of its type. Several conditions may share a name: an "
+                                                "event removes them together.", boundary_common()},
       {"periporo/events/event", "A change of the scene at a given time: removes a named boundary condition (give "
                                 "the <boundary> a name attribute).", event()},
       {"periporo/bond_failure", "Optional bond failure by critical stretch (bonds break for good; a "

@@ -62,6 +62,12 @@ ParameterSchema stabilization() {
       .at_least(0)
       .at_most(1)
       .default_value("1");
+  s.choice("modulus", {"elastic", "shear"},
+           "Which stiffness G_i scales with: elastic, 9K (3D) or 4(lambda+mu) (plane strain), the isotropic "
+           "elastic tensor (Wan et al.); shear, the same for lambda = 0: 6 mu (3D) or 4 mu (plane strain). "
+           "For nearly incompressible materials the elastic choice is lambda/mu times stiffer than the "
+           "shear stiffness and locks slip mechanisms (100x at nu = 0.495).")
+      .default_value("elastic");
   return s;
 }
 
@@ -88,6 +94,13 @@ ParameterSchema box() {
 ParameterSchema polygon() {
   ParameterSchema s;
   s.real_list("points", "m", "Vertices 'x1 y1; x2 y2; ...' in order (2D only).");
+  return s;
+}
+
+ParameterSchema strip() {
+  ParameterSchema s;
+  s.real_list("points", "m", "Vertices 'x1 y1; x2 y2; ...' of an open polyline (2D only).");
+  s.real("width", "m", "Full width: points within width/2 of the polyline belong to it.").positive();
   return s;
 }
 
@@ -129,7 +142,7 @@ ParameterSchema stage() {
   s.boolean("re_reference", "At its end the deformed configuration becomes the reference (u = v = 0, F = 1, "
                             "stresses kept; numerics.md 5.4).")
       .default_value("false");
-  s.real("equilibrium_tolerance", "", "Largest accepted out-of-balance ratio |rho a - d| / |b| (RMS) at its end; "
+  s.real("equilibrium_tolerance", "", "Largest accepted out-of-balance ratio |L + b| / |b| (RMS over unsupported dofs) at its end; "
                                       "0: report it only.")
       .non_negative()
       .default_value("0");
@@ -138,7 +151,7 @@ ParameterSchema stage() {
 
 ParameterSchema boundary_common() {
   ParameterSchema s;
-  s.string("name", "Name by which an <event> can remove this condition (unique).").optional();
+  s.string("name", "Name by which an <event> can remove this condition (shared names form a group).").optional();
   return s;
 }
 
@@ -146,7 +159,7 @@ ParameterSchema event() {
   ParameterSchema s;
   s.real("time", "s", "When it happens: before the first step that starts at or after this time (stages run "
                       "on negative times).");
-  s.string("remove_boundary", "Name of the boundary condition it removes (for instance a retaining support).");
+  s.string("remove_boundary", "Name of the boundary conditions it removes, all those that carry it (for instance a retaining support).");
   return s;
 }
 

@@ -14,6 +14,7 @@ ParameterSchema body();
 ParameterSchema region();
 ParameterSchema box();
 ParameterSchema polygon();
+ParameterSchema strip();
 ParameterSchema ball();
 ParameterSchema checkpoint();
 ParameterSchema initial_stress();

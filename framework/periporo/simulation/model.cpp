@@ -33,7 +33,10 @@ void Model::allocate(Size n) {
 namespace {
 // Modulus of the stabilisation term for an isotropic full family (numerics.md 2.2):
 // 9K/m in 3D, 4(lambda + mu)/m in plane strain, with m the weighted volume.
-double stabilization_stiffness(int dimension, const ElasticModuli& e) {
+// 9K (3D) and 4(lambda + mu) (plane strain): the isotropic elastic tensor contracted with
+// a full family's K^-1 (numerics.md 2.2). With shear_only, the same for lambda = 0.
+double stabilization_stiffness(int dimension, const ElasticModuli& e, bool shear_only) {
+  if (shear_only) return dimension == 3 ? 6.0 * e.shear : 4.0 * e.shear;
   return dimension == 3 ? 9.0 * e.bulk : 4.0 * (e.bulk + e.shear / 3.0);
 }
 }  // namespace
@@ -43,7 +46,7 @@ void Model::prepare() {
   for (Size i = 0; i < point_count(); ++i) {
     const auto& mat = materials[static_cast<Size>(material_of[i])];
     stabilization_modulus[i] = stabilization.coefficient *
-                               stabilization_stiffness(dimension, mat.moduli) /
+                               stabilization_stiffness(dimension, mat.moduli, stabilization.shear_modulus) /
                                weighted_volume[i];
   }
   elastic_stabilization_modulus = stabilization_modulus;
@@ -66,16 +69,21 @@ void Model::classify_boundaries() {
 }
 
 bool Model::remove_boundary(const std::string& name) {
+  if (name.empty()) return false;
+  std::size_t kept = 0;
   for (std::size_t k = 0; k < boundaries.size(); ++k) {
-    if (name.empty() || boundary_names[k] != name) continue;
-    boundaries.erase(boundaries.begin() + static_cast<std::ptrdiff_t>(k));
-    boundary_names.erase(boundary_names.begin() + static_cast<std::ptrdiff_t>(k));
-    classify_boundaries();
-    // Without force boundaries compute_body_force leaves b alone: clear what they added.
-    if (!has_force_boundaries_) std::fill(body_force.begin(), body_force.end(), 0.0);
-    return true;
+    if (boundary_names[k] == name) continue;
+    boundaries[kept] = std::move(boundaries[k]);
+    boundary_names[kept] = boundary_names[k];
+    ++kept;
   }
-  return false;
+  const bool removed = kept < boundaries.size();
+  boundaries.resize(kept);
+  boundary_names.resize(kept);
+  classify_boundaries();
+  // Without force boundaries compute_body_force leaves b alone: clear what they added.
+  if (!has_force_boundaries_) std::fill(body_force.begin(), body_force.end(), 0.0);
+  return removed;
 }
 
 namespace {

@@ -48,6 +48,9 @@ struct EnergyLedger {
 struct Stabilization {
   double coefficient = 0;      // C_s; 0 switches the term off
   double yielding_factor = 1;  // factor on G_i where the material yields
+  // G_i = C_s 9K/m_i (3D), C_s 4(lambda + mu)/m_i (plane strain) with the elastic
+  // modulus; with the shear modulus the same for lambda = 0: 6 mu/m_i, 4 mu/m_i.
+  bool shear_modulus = false;
 };
 
 // Optional bond failure (mechanics/bond_failure.hpp): critical stretch s_c; 0: off.
@@ -121,7 +124,7 @@ class Model {
   // x = X + u for every point.
   void update_positions();
 
-  // Removes the boundary condition of that name (a scene event); false if there is none.
+  // Removes the boundary conditions of that name (a scene event); false if there is none.
   // The body force is recomputed by the next compute_body_force.
   bool remove_boundary(const std::string& name);
 

@@ -15,12 +15,14 @@ double out_of_balance_ratio(const Model& m) {
     for (Size d = D * i; d < D * (i + 1); ++d) s += f[d] * f[d];
     return s * m.volume[i];
   };
-  // rho a - d is L + b on free components and the support force on prescribed ones
-  // (viscous damping acts in the kicks, not in a).
+  // L + b on the free degrees of freedom; the supported ones balance it with a force
+  // the model does not store.
+  std::vector<char> supported(m.force_density.size(), 0);
+  for (const auto& bc : m.boundaries) bc->mark_supported(m, supported);
   const double residual = deterministic_sum(m.point_count(), [&](Size i) {
     double s = 0;
     for (Size d = D * i; d < D * (i + 1); ++d) {
-      const double r = m.density[i] * m.acceleration[d] - (m.damping_force.empty() ? 0.0 : m.damping_force[d]);
+      const double r = supported[d] ? 0.0 : m.force_density[d] + m.body_force[d];
       s += r * r;
     }
     return s * m.volume[i];

@@ -40,7 +40,7 @@ struct StageReport {
   std::string name;
   long steps = 0;
   double kinetic_energy = 0;  // at the end of the stage, J (per unit thickness in 2D)
-  double out_of_balance = 0;  // |rho a - d| / |b| (|L| without body force), volume-weighted RMS
+  double out_of_balance = 0;  // |L + b| on free dofs / |b| (|L| without body force), volume-weighted RMS
   double moved = 0;           // largest displacement component re-referenced, in spacings
 };
 
@@ -51,8 +51,9 @@ struct Event {
   bool fired = false;
 };
 
-// The volume-weighted RMS out-of-balance force density over the RMS body force: at
-// rest and in equilibrium it is 0; supports count with the force that holds them.
+// The volume-weighted RMS of the out-of-balance force density L + b over the degrees of
+// freedom that no boundary condition holds, divided by the RMS body force (by the RMS
+// of L when there is none): 0 in equilibrium.
 double out_of_balance_ratio(const Model& m);
 
 // Fires the events due before a step starting at time t (with step dt). Returns true if

@@ -1,0 +1,100 @@
+<?xml version="1.0"?>
+<!--
+  The paper's example 2 (section 3.2): retrogressive failure of the 1994 Sainte-Monique
+  landslide, a spread in sensitive clay triggered by toe erosion.
+
+  From the paper: slope 17 m high at 24 deg; friction coefficient 0.3 between soil and
+  base; left side fixed horizontally; eroded toe; initial stress by gravity with
+  K0 = 0.5; failure triggered by removing the retaining force on the slope surface;
+  solid density 1600 kg/m^3, porosity 0.2, E = 1 MPa, nu = 0.495, c0 = 35 kPa
+  (case 2; case 1: 30 kPa), cr = 10 kPa, h = -1 kPa, phi = psi = 0; 10 800 points at
+  dx = 0.75 m, horizon 3 dx, dt = 1e-4 s; snapshots at 0, 5, 11, 17, 25 and 38 s.
+
+  Our choices for what the paper leaves open (docs/examples/sainte_monique.md says why);
+  every length is a parameter below (override with e.g. set parameters.dx=1.5):
+  - geometry: the base (rigid, frictional) at the toe level y = 0, so the 17 m layer is
+    the whole soil; a plateau of 335 m behind the crest (10 834 points at dx = 0.75,
+    the paper's 10 800); the eroded toe is the lowest 3 m of the slope cut back to a
+    vertical face (a triangle of soil removed by the brook);
+  - the soil is a saturated clay in an undrained total-stress analysis (phi = 0 with
+    the undrained cohesion): the inertia uses the mixture density
+    (1 - 0.2) 1600 + 0.2 x 1000 = 1480 kg/m^3; K0 = 0.5 acts on the effective stresses
+    with the water table at the ground surface, so sigma_h = K0 sigma_v' + u;
+  - Tresca-like cone: a1 = 0, a2 = sqrt(3) (the plane-strain match for phi = 0);
+  - the retaining force: during an equilibration stage under gravity the points
+    within one spacing of the slope face (and of the eroded face) are held fixed; the
+    force of that support is the retaining force, and the event at t = 0 removes it;
+  - equilibration: 10 s with adaptive (critical) damping of the slowest mode, checked
+    for equilibrium; not re-referenced (re-referencing drops the stabilisation force
+    of the equilibrated state and the whole layer then bounces by ~0.3 m, see the docs
+    page), so displacements include the equilibration settlement and the landslide
+    measures count them from t = 0;
+  - the base: kinematic Coulomb contact with a rigid plane (mu = 0.3), soil can slide
+    and lift off; left side: roller (u_x = 0) on the first column of points;
+  - time step: automatic (0.8 x the estimate that includes the stabilisation
+    stiffness); the paper's 1e-4 s with set integrator.time_step=1e-4;
+  - stabilisation coefficient 0.1 (docs/verification.md: 0.5 over-predicts collapse
+    loads, 0 leaves zero-energy modes); no bond failure and no contact by default:
+    the runs with both are in the docs page (set bond_failure / contact below).
+-->
+<periporo dimension="2" title="paper example 2: Sainte-Monique retrogressive slope failure">
+  <parameters dx="0.75" H="17" angle="24" plateau="335" erosion="3"
+              c0="35e3" stabilization="0.1" equilibration="10"
+              crest="plateau" face_foot="plateau + (H - erosion) / tan(angle*deg)"/>
+  <plugins><plugin name="drucker_prager"/></plugins>
+
+  <discretization spacing="${dx}" horizon_ratio="3.015" partial_volume="linear"/>
+  <influence type="constant"/>
+  <stabilization coefficient="${stabilization}" modulus="shear"/>
+
+  <materials>
+    <material name="clay" type="drucker_prager" density="1480"
+              youngs_modulus="1e6" poisson_ratio="0.495"
+              cohesion="${c0}" residual_cohesion="1e4" softening_modulus="-1e3"
+              a1="0" a2="${sqrt(3)}" a3="0"/>
+  </materials>
+
+  <bodies>
+    <body name="slope" material="clay">
+      <polygon points="0 0  ${face_foot} 0  ${face_foot} ${erosion}  ${crest} ${H}  0 ${H}"/>
+    </body>
+  </bodies>
+
+  <regions>
+    <region name="left_side"><box lower="-1 -1" upper="${dx} ${H + 1}"/></region>
+    <region name="slope_face">
+      <strip points="${crest} ${H}  ${face_foot} ${erosion}  ${face_foot} 0" width="${2.02 * dx}"/>
+    </region>
+  </regions>
+
+  <initial_stress type="geostatic" surface="0 ${H}  ${crest} ${H}  ${face_foot} ${erosion}"
+                  K0="0.5" water_density="1000" gravity="9.81"/>
+
+  <stages>
+    <stage name="equilibration" re_reference="false" equilibrium_tolerance="0.01">
+      <integrator type="explicit_newmark" end_time="${equilibration}" damping="adaptive"/>
+    </stage>
+  </stages>
+
+  <integrator type="explicit_newmark" end_time="38" damping="none" max_speed="100"/>
+
+  <boundary_conditions>
+    <boundary type="body_force" region="all" acceleration="0 -9.81"/>
+    <boundary type="prescribed_displacement" region="left_side" component="x" value="0"/>
+    <boundary type="frictional_plane" region="all" point="0 0" normal="0 1" friction="0.3"/>
+    <boundary name="retaining" type="prescribed_displacement" region="slope_face" component="x" value="0"/>
+    <boundary name="retaining" type="prescribed_displacement" region="slope_face" component="y" value="0"/>
+  </boundary_conditions>
+
+  <events>
+    <event time="0" remove_boundary="retaining"/>
+  </events>
+
+  <outputs>
+    <output type="vtk" at="0 5 11 17 25 38" fields="displacement velocity stress material_fields"/>
+    <output type="point_table" at="0 5 11 17 25 38" fields="displacement equivalent_plastic_shear_strain"/>
+    <output type="energy_history" every="0.05"/>
+    <output type="region_history" region="slope_face" every="0.05"/>
+    <output type="landslide" every="0.05" profiles_at="0 5 11 17 25 38"/>
+  </outputs>
+</periporo>

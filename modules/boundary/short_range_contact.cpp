@@ -1,0 +1,167 @@
+// Short-range contact between points that are not bonded (never were, or whose bond
+// broke): pieces that have separated neither stick together nor pass through each
+// other. A penalty repulsion acts on every such pair closer than the contact radius r_c
+// (Peridigm's short-range force, numerics.md 5.3):
+//   b_i += (k / delta) (r_c - |y_ij|) (y_i - y_j)/|y_ij| V_j,   y = current positions,
+// with k = stiffness_factor x the bond micromodulus c of the stable-time-step estimate
+// (c = 8 M / (pi delta^3) in 2D, 10 M / (pi delta^4) in 3D): with factor 1 a contact
+// pair is as stiff as the softest bond (length delta), so the estimated step stays
+// valid when r_c < dx (a point then has few contact partners).
+// Frictionless; the forces are pairwise equal and opposite (momentum is conserved).
+// Bonded pairs are excluded: their interaction is the material's.
+// The pairs are found each step on a uniform grid of cell size >= r_c over the current
+// positions (counting sort, O(N)); each point gathers its own force, so the result does
+// not depend on the number of threads.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "periporo/base/parallel.hpp"
+#include "periporo/base/registry.hpp"
+#include "periporo/interfaces/boundary_condition.hpp"
+#include "periporo/simulation/model.hpp"
+#include "periporo/simulation/setup_context.hpp"
+
+namespace periporo {
+namespace {
+
+class ShortRangeContact final : public BoundaryCondition {
+ public:
+  explicit ShortRangeContact(const Parameters& p) : parameters_(p), factor_(p.real("stiffness_factor")) {}
+  static ParameterSchema schema() {
+    ParameterSchema s;
+    s.string("region", "Points that take part ('all' for every point).").default_value("all");
+    s.real("radius", "m", "Contact radius r_c: unbonded points closer than this repel (default 0.9 dx; "
+                          "keep it below dx so that an intact lattice feels none).")
+        .positive()
+        .optional();
+    s.real("stiffness_factor", "", "Penalty k as a multiple of the bond micromodulus of the time-step "
+                                   "estimate (<= 1 keeps that estimate valid).")
+        .positive()
+        .default_value("1");
+    return s;
+  }
+  static const char* summary() {
+    return "Penalty repulsion between unbonded points closer than a contact radius (separated pieces collide).";
+  }
+
+  void bind(const SetupContext& context) override {
+    const Model& m = context.model();
+    points_ = context.region(parameters_).points;
+    dimension_ = m.dimension;
+    radius_ = parameters_.has("radius") ? parameters_.real("radius") : 0.9 * m.spacing;
+    // The stiffest material sets k (a conservative bound for the time step).
+    double modulus = 0;
+    for (const auto& mat : m.materials) modulus = std::max(modulus, mat.moduli.p_wave());
+    const double pi = std::numbers::pi;
+    const double c = dimension_ == 3 ? 10.0 * modulus / (pi * std::pow(m.horizon, 4))
+                                     : 8.0 * modulus / (pi * std::pow(m.horizon, 3));
+    stiffness_ = factor_ * c / m.horizon;
+  }
+  bool applies_force() const override { return true; }
+
+  void add_force_density(Model& m, double /*t*/) const override {
+    sort_into_cells(m);
+    const Size D = static_cast<Size>(dimension_);
+    parallel_for_chunks(points_.size(), [&](Size begin, Size end) {
+      for (Size k = begin; k < end; ++k) {
+        const Index i = points_[k];
+        const Vec3 f = force_on(m, i, k);
+        for (Size d = 0; d < D; ++d) m.body_force[D * i + d] += f[static_cast<Eigen::Index>(d)];
+      }
+    });
+  }
+
+ private:
+  Vec3 position(const Model& m, Index i) const { return m.point_vector(m.position, i); }
+
+  // Grid over the current bounding box, cells of side >= r_c, at most ~4 cells per point.
+  void sort_into_cells(const Model& m) const {
+    Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+    for (Index i : points_) {
+      const Vec3 x = position(m, i);
+      lo = lo.cwiseMin(x);
+      hi = hi.cwiseMax(x);
+    }
+    cell_size_ = radius_;
+    for (;;) {
+      double cells = 1;
+      for (int d = 0; d < dimension_; ++d) cells *= std::floor((hi[d] - lo[d]) / cell_size_) + 1;
+      if (cells <= 4.0 * static_cast<double>(points_.size()) + 64) break;
+      cell_size_ *= 2;
+    }
+    lower_ = lo;
+    for (int d = 0; d < 3; ++d)
+      cells_[d] = d < dimension_ ? static_cast<long>(std::floor((hi[d] - lo[d]) / cell_size_)) + 1 : 1;
+    const Size n_cells = static_cast<Size>(cells_[0] * cells_[1] * cells_[2]);
+    cell_of_.resize(points_.size());
+    start_.assign(n_cells + 1, 0);
+    for (Size k = 0; k < points_.size(); ++k) {
+      cell_of_[k] = cell_index(coordinates(position(m, points_[k])));
+      ++start_[cell_of_[k] + 1];
+    }
+    for (Size c = 0; c < n_cells; ++c) start_[c + 1] += start_[c];
+    order_.resize(points_.size());
+    std::vector<Size> fill(start_.begin(), start_.end() - 1);
+    for (Size k = 0; k < points_.size(); ++k) order_[fill[cell_of_[k]]++] = k;  // increasing k per cell
+  }
+
+  std::array<long, 3> coordinates(const Vec3& x) const {
+    std::array<long, 3> c{0, 0, 0};
+    for (int d = 0; d < dimension_; ++d)
+      c[static_cast<Size>(d)] = std::min(cells_[d] - 1, static_cast<long>(std::floor((x[d] - lower_[d]) / cell_size_)));
+    return c;
+  }
+  Size cell_index(const std::array<long, 3>& c) const {
+    return static_cast<Size>((c[2] * cells_[1] + c[1]) * cells_[0] + c[0]);
+  }
+
+  bool bonded(const Model& m, Index i, Index j) const {
+    const auto first = m.bonds.neighbor.begin() + static_cast<std::ptrdiff_t>(m.bonds.offset[i]);
+    const auto last = m.bonds.neighbor.begin() + static_cast<std::ptrdiff_t>(m.bonds.offset[i + 1]);
+    const auto it = std::lower_bound(first, last, j);
+    return it != last && *it == j && m.bonds.weight[static_cast<Size>(it - m.bonds.neighbor.begin())] > 0;
+  }
+
+  Vec3 force_on(const Model& m, Index i, Size k) const {
+    const Vec3 xi = position(m, i);
+    const auto c = coordinates(xi);
+    Vec3 f = Vec3::Zero();
+    const long reach_z = dimension_ == 3 ? 1 : 0;
+    for (long dz = -reach_z; dz <= reach_z; ++dz)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dx = -1; dx <= 1; ++dx) {
+          const std::array<long, 3> n{c[0] + dx, c[1] + dy, c[2] + dz};
+          if (n[0] < 0 || n[1] < 0 || n[2] < 0 || n[0] >= cells_[0] || n[1] >= cells_[1] || n[2] >= cells_[2]) continue;
+          const Size cell = cell_index(n);
+          for (Size s = start_[cell]; s < start_[cell + 1]; ++s) {
+            const Size kj = order_[s];
+            if (kj == k) continue;
+            const Index j = points_[kj];
+            const Vec3 y = xi - position(m, j);
+            const double r = y.norm();
+            if (!(r < radius_) || r == 0 || bonded(m, i, j)) continue;
+            f += stiffness_ * (radius_ - r) / r * m.volume[j] * y;
+          }
+        }
+    return f;
+  }
+
+  Parameters parameters_;
+  double factor_;
+  std::vector<Index> points_;
+  int dimension_ = 2;
+  double radius_ = 0, stiffness_ = 0;
+  // Scratch of the cell sort, rebuilt every step.
+  mutable double cell_size_ = 0;
+  mutable Vec3 lower_ = Vec3::Zero();
+  mutable std::array<long, 3> cells_{1, 1, 1};
+  mutable std::vector<Size> cell_of_, start_, order_;
+};
+
+const BuiltinRegistration registration([](Registry& r) {
+  r.boundary.add<ShortRangeContact>("short_range_contact");
+});
+
+}  // namespace
+}  // namespace periporo

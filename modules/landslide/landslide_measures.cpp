@@ -1,0 +1,142 @@
+#include "modules/landslide/landslide_measures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "periporo/simulation/model.hpp"
+
+namespace periporo {
+
+namespace {
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+}
+
+SurfaceProfile surface_profile(const Model& m, double x0, double x1, double bin) {
+  SurfaceProfile p;
+  p.x0 = x0;
+  p.bin = bin;
+  const Size bins = static_cast<Size>(std::max(1.0, std::ceil((x1 - x0) / bin)));
+  p.height.assign(bins, nan);
+  for (Size i = 0; i < m.point_count(); ++i) {
+    const double x = m.position[2 * i], top = m.position[2 * i + 1] + 0.5 * m.spacing;
+    const double k = std::floor((x - x0) / bin);
+    if (k < 0 || k >= static_cast<double>(bins)) continue;
+    double& h = p.height[static_cast<Size>(k)];
+    if (std::isnan(h) || top > h) h = top;
+  }
+  return p;
+}
+
+SlopeReference slope_reference(const Model& m) {
+  SlopeReference r;
+  r.spacing = m.spacing;
+  double x_min = 1e300;
+  r.front_x = -1e300;
+  for (Size i = 0; i < m.point_count(); ++i) {
+    r.plateau_height = std::max(r.plateau_height, m.reference_position[2 * i + 1] + 0.5 * m.spacing);
+    x_min = std::min(x_min, m.reference_position[2 * i]);
+    r.front_x = std::max(r.front_x, m.reference_position[2 * i] + 0.5 * m.spacing);
+  }
+  // Columns of points: the crest is the right edge of the last full-height column.
+  r.crest_x = x_min;
+  std::vector<double> top;
+  const Size columns = static_cast<Size>(std::ceil((r.front_x - x_min) / m.spacing)) + 1;
+  top.assign(columns, -1e300);
+  for (Size i = 0; i < m.point_count(); ++i) {
+    const Size k = static_cast<Size>(std::floor((m.reference_position[2 * i] - x_min) / m.spacing + 0.5));
+    top[k] = std::max(top[k], m.reference_position[2 * i + 1] + 0.5 * m.spacing);
+  }
+  for (Size k = 0; k < columns && top[k] > r.plateau_height - 0.5 * m.spacing; ++k)
+    r.crest_x = x_min + (static_cast<double>(k) + 0.5) * m.spacing;
+  return r;
+}
+
+double retrogression(const Model& m, const SlopeReference& ref, double threshold, const std::vector<double>& start) {
+  double x = nan;
+  for (Size i = 0; i < m.point_count(); ++i) {
+    const double ux = m.displacement[2 * i] - (start.empty() ? 0.0 : start[2 * i]);
+    const double uy = m.displacement[2 * i + 1] - (start.empty() ? 0.0 : start[2 * i + 1]);
+    const double u = std::hypot(ux, uy);
+    if (u > threshold && (std::isnan(x) || m.reference_position[2 * i] < x)) x = m.reference_position[2 * i];
+  }
+  return ref.crest_x - x;
+}
+
+double run_out(const Model& m, const SlopeReference& ref) {
+  double front = -1e300;
+  for (Size i = 0; i < m.point_count(); ++i) front = std::max(front, m.position[2 * i] + 0.5 * m.spacing);
+  return front - ref.front_x;
+}
+
+namespace {
+// Inclination (deg) of the least-squares line through the bins from `apex` stepping by
+// `step` while the profile stays above floor.
+double flank_inclination(const SurfaceProfile& p, Size apex, int step, double floor) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (long k = static_cast<long>(apex); k >= 0 && k < static_cast<long>(p.height.size()); k += step) {
+    const double h = p.height[static_cast<Size>(k)];
+    if (std::isnan(h) || (h < floor && n >= 2)) break;
+    const double x = p.x(static_cast<Size>(k));
+    sx += x, sy += h, sxx += x * x, sxy += x * h;
+    ++n;
+    if (h < floor) break;
+  }
+  if (n < 2) return 90.0;
+  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  return std::atan(std::abs(slope)) * 180.0 / M_PI;
+}
+}  // namespace
+
+std::vector<Horst> find_horsts(const SurfaceProfile& p, double x_from, double x_to, double prominence) {
+  std::vector<Horst> horsts;
+  const long n = static_cast<long>(p.height.size());
+  const auto h = [&](long k) { return p.height[static_cast<Size>(k)]; };
+  for (long k = 1; k + 1 < n; ++k) {
+    const double x = p.x(static_cast<Size>(k));
+    if (x < x_from || x > x_to || std::isnan(h(k))) continue;
+    if (!(h(k) >= h(k - 1) && h(k) > h(k + 1))) continue;  // a peak (plateaus: rightmost bin)
+    // Lowest point on each side before a higher one (or a gap, or the end).
+    double low_left = h(k), low_right = h(k);
+    for (long j = k - 1; j >= 0 && !std::isnan(h(j)) && h(j) <= h(k); --j) low_left = std::min(low_left, h(j));
+    for (long j = k + 1; j < n && !std::isnan(h(j)) && h(j) <= h(k); ++j) low_right = std::min(low_right, h(j));
+    if (h(k) - low_left < prominence || h(k) - low_right < prominence) continue;
+    Horst s;
+    s.x = x;
+    s.height = h(k);
+    s.left_flank_deg = flank_inclination(p, static_cast<Size>(k), -1, h(k) - prominence);
+    s.right_flank_deg = flank_inclination(p, static_cast<Size>(k), +1, h(k) - prominence);
+    s.apex_deg = 180.0 - s.left_flank_deg - s.right_flank_deg;
+    horsts.push_back(s);
+  }
+  return horsts;
+}
+
+std::vector<Collapse> find_collapses(const std::vector<double>& time, const std::vector<double>& kinetic,
+                                     double fraction, double separation) {
+  std::vector<Collapse> peaks;
+  if (kinetic.empty()) return peaks;
+  const double largest = *std::max_element(kinetic.begin(), kinetic.end());
+  if (!(largest > 0)) return peaks;
+  double valley = std::numeric_limits<double>::infinity();  // lowest value since the last peak
+  for (Size k = 0; k < kinetic.size(); ++k) {
+    const double e = kinetic[k];
+    valley = std::min(valley, e);
+    const bool local_max = (k == 0 || e >= kinetic[k - 1]) && (k + 1 == kinetic.size() || e > kinetic[k + 1]);
+    if (!local_max || e < fraction * largest) continue;
+    if (!peaks.empty()) {
+      Collapse& last = peaks.back();
+      const bool distinct = time[k] - last.time >= separation && valley <= 0.5 * std::min(last.kinetic_energy, e);
+      if (!distinct) {
+        if (e > last.kinetic_energy) last = {time[k], e}, valley = e;  // the same collapse, a higher peak
+        continue;
+      }
+    }
+    peaks.push_back({time[k], e});
+    valley = e;
+  }
+  return peaks;
+}
+
+}  // namespace periporo

@@ -1,0 +1,60 @@
+// Measures of a slope failure in 2D (x horizontal, y up), from the model alone: the
+// ground surface profile, the retrogression of the back scarp behind the initial crest,
+// the run-out of the toe, the apex angle of each horst (a raised block between two
+// grabens) and the collapses (peaks of the kinetic energy). Used by the `landslide`
+// output and by the tests.
+#pragma once
+
+#include <vector>
+
+#include "periporo/base/types.hpp"
+
+namespace periporo {
+
+class Model;
+
+// The ground surface at one instant: in bins of width `bin` along x, the highest point
+// top (y + dx/2); NaN where a bin holds no point.
+struct SurfaceProfile {
+  double x0 = 0, bin = 0;
+  std::vector<double> height;
+  double x(Size k) const { return x0 + (static_cast<double>(k) + 0.5) * bin; }
+};
+SurfaceProfile surface_profile(const Model& m, double x0, double x1, double bin);
+
+// The initial slope, read from the reference configuration: the plateau height, the
+// crest (the last x where the surface is within dx/2 of the plateau height, scanning
+// from the left) and the front (the largest x of the soil).
+struct SlopeReference {
+  double plateau_height = 0, crest_x = 0, front_x = 0, spacing = 0;
+};
+SlopeReference slope_reference(const Model& m);
+
+// Initial crest x minus the smallest reference x of the points displaced by more than
+// `threshold` since `start` (the displacement at the start of the main run, D per
+// point; empty: since the reference): positive once the failure has retreated behind
+// the crest. NaN if no point has moved that much.
+double retrogression(const Model& m, const SlopeReference& ref, double threshold,
+                     const std::vector<double>& start = {});
+// Advance of the soil's front beyond its initial position.
+double run_out(const Model& m, const SlopeReference& ref);
+
+struct Horst {
+  double x = 0, height = 0;          // the apex
+  double left_flank_deg = 0, right_flank_deg = 0;  // inclination of each flank
+  double apex_deg = 0;               // 180 - left - right
+};
+// Local maxima of the profile between x_from and x_to that stand at least `prominence`
+// above the lowest point on each side before a higher one; each flank's inclination is
+// the least-squares slope of the bins from the apex down to `prominence` below it.
+std::vector<Horst> find_horsts(const SurfaceProfile& p, double x_from, double x_to, double prominence);
+
+struct Collapse {
+  double time = 0, kinetic_energy = 0;
+};
+// Peaks of a kinetic-energy history: local maxima above `fraction` of the largest value
+// that fall by at least half between one another and are `separation` apart in time.
+std::vector<Collapse> find_collapses(const std::vector<double>& time, const std::vector<double>& kinetic,
+                                     double fraction, double separation);
+
+}  // namespace periporo

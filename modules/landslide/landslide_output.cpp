@@ -1,0 +1,190 @@
+// The `landslide` output: measures of a 2D slope failure computed while the run goes
+// (landslide_measures.hpp). On its schedule it samples the kinetic energy, the
+// retrogression and the run-out (landslide.csv); at the profile times it writes the
+// ground surface (surface_profiles.csv) and the horsts found on it (horsts.csv); at
+// the end it writes landslide_summary.txt: the collapses (kinetic-energy peaks), the
+// final retrogression, run-out and horst apex angles, and the wall time of the run.
+// Displacements are counted from the first write (the start of the main run, after any
+// stage), kept in landslide_start.csv for a restart.
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "modules/landslide/landslide_measures.hpp"
+#include "modules/output/csv_file.hpp"
+#include "periporo/base/registry.hpp"
+#include "periporo/interfaces/output.hpp"
+#include "periporo/simulation/model.hpp"
+#include "periporo/simulation/setup_context.hpp"
+
+namespace periporo {
+namespace {
+
+class LandslideOutput final : public Output {
+ public:
+  explicit LandslideOutput(const Parameters& p)
+      : profile_times_(p.has("profiles_at") ? p.real_list("profiles_at") : std::vector<double>{}),
+        threshold_(p.real("displacement_threshold")),
+        prominence_(p.has("horst_prominence") ? p.real("horst_prominence") : 0),
+        fraction_(p.real("collapse_fraction")),
+        separation_(p.real("collapse_separation")) {}
+  static ParameterSchema schema() {
+    ParameterSchema s;
+    s.real_list("profiles_at", "s", "Times of the ground-surface profiles (the first sample at or after each).")
+        .optional();
+    s.real("displacement_threshold", "m", "A point displaced more than this belongs to the slide (retrogression: "
+                                          "initial crest to the farthest such point).")
+        .positive()
+        .default_value("0.5");
+    s.real("horst_prominence", "m", "A horst stands at least this much above the profile on both sides "
+                                    "(default 2 dx).")
+        .positive()
+        .optional();
+    s.real("collapse_fraction", "", "A collapse is a kinetic-energy peak above this fraction of the largest.")
+        .positive()
+        .at_most(1)
+        .default_value("0.1");
+    s.real("collapse_separation", "s", "Peaks closer in time than this (or without a fall to half between them) "
+                                       "count as one collapse.")
+        .non_negative()
+        .default_value("0.5");
+    return s;
+  }
+  static const char* summary() {
+    return "Slope-failure measures (2D): kinetic energy, retrogression, run-out, surface profiles, horst apex "
+           "angles, collapses (peaks of kinetic energy), wall time.";
+  }
+
+  void bind(const SetupContext& context) override {
+    const Model& m = context.model();
+    if (m.dimension != 2) throw InputError("the landslide output is for 2D scenes (x horizontal, y up)");
+    reference_ = slope_reference(m);
+    if (prominence_ == 0) prominence_ = 2 * m.spacing;
+  }
+
+  void open(const std::filesystem::path& directory) override {
+    directory_ = directory;
+    history_.open(directory / "landslide.csv", "step,time,kinetic_energy,retrogression,run_out,max_displacement");
+    profiles_.open(directory / "surface_profiles.csv", "step,time,x,height");
+    horsts_.open(directory / "horsts.csv", "step,time,x,height,left_flank_deg,right_flank_deg,apex_deg");
+    start_ = std::chrono::steady_clock::now();
+  }
+  void resume(const std::filesystem::path& directory, const Model& m) override {
+    directory_ = directory;
+    history_.resume(directory / "landslide.csv", m.step);
+    profiles_.resume(directory / "surface_profiles.csv", m.step);
+    horsts_.resume(directory / "horsts.csv", m.step);
+    // The kinetic-energy samples so far (for the collapses) and the profiles written.
+    std::ifstream start(directory / "landslide_start.csv");
+    std::string line;
+    std::getline(start, line);  // header
+    while (std::getline(start, line)) {
+      const auto comma = line.find(',');
+      start_displacement_.push_back(std::stod(line.substr(0, comma)));
+      start_displacement_.push_back(std::stod(line.substr(comma + 1)));
+    }
+    if (start_displacement_.size() != m.displacement.size())
+      throw RunError("restart: " + (directory / "landslide_start.csv").string() + " does not match the model");
+    std::ifstream in(directory / "landslide.csv");
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      std::stringstream row(line);
+      std::string step, t, e;
+      std::getline(row, step, ',');
+      std::getline(row, t, ',');
+      std::getline(row, e, ',');
+      times_.push_back(std::stod(t));
+      kinetic_.push_back(std::stod(e));
+    }
+    while (next_profile_ < profile_times_.size() && profile_times_[next_profile_] <= m.time + 1e-12) ++next_profile_;
+    start_ = std::chrono::steady_clock::now();
+  }
+
+  void write(const Model& m) override {
+    if (start_displacement_.empty()) save_start(m);
+    double largest = 0;
+    for (Size i = 0; i < m.point_count(); ++i)
+      largest = std::max(largest, std::hypot(m.displacement[2 * i] - start_displacement_[2 * i],
+                                             m.displacement[2 * i + 1] - start_displacement_[2 * i + 1]));
+    const double e = m.kinetic_energy();
+    times_.push_back(m.time);
+    kinetic_.push_back(e);
+    last_retrogression_ = retrogression(m, reference_, threshold_, start_displacement_);
+    last_run_out_ = run_out(m, reference_);
+    history_.row() << m.step << ',' << m.time << ',' << e << ',' << last_retrogression_ << ',' << last_run_out_ << ','
+                   << largest;
+    history_.end_row();
+    bool due = false;
+    while (next_profile_ < profile_times_.size() && profile_times_[next_profile_] <= m.time + 1e-12) {
+      ++next_profile_;
+      due = true;
+    }
+    if (due || (profile_times_.empty() && times_.size() == 1)) write_profile(m);
+  }
+
+  void close() override {
+    if (directory_.empty()) return;
+    std::ofstream out(directory_ / "landslide_summary.txt");
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    out << "landslide measures (modules/landslide), up to t = " << (times_.empty() ? 0.0 : times_.back()) << " s\n";
+    out << "initial crest x = " << reference_.crest_x << " m, initial front x = " << reference_.front_x
+        << " m, plateau height = " << reference_.plateau_height << " m\n";
+    out << "retrogression (crest to farthest point displaced > " << threshold_ << " m): " << last_retrogression_
+        << " m\n";
+    out << "run-out (advance of the front): " << last_run_out_ << " m\n";
+    const auto collapses = find_collapses(times_, kinetic_, fraction_, separation_);
+    out << "collapses (kinetic-energy peaks above " << fraction_ << " of the largest): " << collapses.size() << "\n";
+    for (const auto& c : collapses) out << "  t = " << c.time << " s, kinetic energy " << c.kinetic_energy << " J/m\n";
+    out << "horsts on the last profile (prominence >= " << prominence_ << " m): " << last_horsts_.size() << "\n";
+    for (const auto& h : last_horsts_)
+      out << "  x = " << h.x << " m, apex " << h.apex_deg << " deg (flanks " << h.left_flank_deg << ", "
+          << h.right_flank_deg << " deg)\n";
+    out << "wall time of the run since the output opened: " << wall << " s\n";
+    directory_.clear();
+  }
+
+ private:
+  void save_start(const Model& m) {
+    start_displacement_ = m.displacement;
+    std::ofstream out(directory_ / "landslide_start.csv");
+    out << "ux,uy\n" << std::setprecision(17);
+    for (Size i = 0; i < m.point_count(); ++i) out << m.displacement[2 * i] << ',' << m.displacement[2 * i + 1] << '\n';
+    if (!out) throw RunError("could not write " + (directory_ / "landslide_start.csv").string());
+  }
+
+  void write_profile(const Model& m) {
+    const double x0 = 0, x1 = reference_.front_x + 200;
+    const SurfaceProfile p = surface_profile(m, x0, x1, m.spacing);
+    for (Size k = 0; k < p.height.size(); ++k)
+      if (!std::isnan(p.height[k])) {
+        profiles_.row() << m.step << ',' << m.time << ',' << p.x(k) << ',' << p.height[k];
+        profiles_.end_row();
+      }
+    // Horsts: in the slid mass, from the back scarp to the front.
+    const double back = std::isnan(last_retrogression_) ? reference_.crest_x : reference_.crest_x - last_retrogression_;
+    last_horsts_ = find_horsts(p, back - m.horizon, reference_.front_x + last_run_out_, prominence_);
+    for (const auto& h : last_horsts_) {
+      horsts_.row() << m.step << ',' << m.time << ',' << h.x << ',' << h.height << ',' << h.left_flank_deg << ','
+                    << h.right_flank_deg << ',' << h.apex_deg;
+      horsts_.end_row();
+    }
+  }
+
+  std::vector<double> profile_times_;
+  double threshold_, prominence_, fraction_, separation_;
+  SlopeReference reference_;
+  std::filesystem::path directory_;
+  CsvFile history_, profiles_, horsts_;
+  std::vector<double> times_, kinetic_, start_displacement_;
+  Size next_profile_ = 0;
+  double last_retrogression_ = std::nan(""), last_run_out_ = 0;
+  std::vector<Horst> last_horsts_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+const BuiltinRegistration registration([](Registry& r) { r.output.add<LandslideOutput>("landslide"); });
+
+}  // namespace
+}  // namespace periporo

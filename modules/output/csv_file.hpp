@@ -1,0 +1,43 @@
+// A CSV file that an output appends rows to, and continues after a restart.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <string>
+
+#include "modules/output/resume_files.hpp"
+
+namespace periporo {
+
+class CsvFile {
+ public:
+  // Continues an existing file: keeps its rows up to `step`, appends after them.
+  void resume(const std::filesystem::path& path, long step) {
+    truncate_csv_after_step(path, step);
+    path_ = path;
+    out_.open(path, std::ios::app);
+    if (!out_) throw RunError("cannot append to " + path.string());
+    out_ << std::setprecision(12);
+  }
+  void open(const std::filesystem::path& path, const std::string& header) {
+    if (std::filesystem::exists(path))
+      throw RunError("refusing to overwrite " + path.string() + " (two outputs share a file name?)");
+    path_ = path;
+    out_.open(path);
+    if (!out_) throw RunError("cannot create " + path.string());
+    out_ << header << "\n" << std::setprecision(12);
+  }
+  std::ofstream& row() { return out_; }
+  void end_row() {
+    out_ << "\n";
+    out_.flush();
+    if (!out_) throw RunError("could not write " + path_.string());
+  }
+
+ private:
+  std::filesystem::path path_;
+  std::ofstream out_;
+};
+
+}  // namespace periporo
