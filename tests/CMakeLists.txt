@@ -40,7 +40,8 @@ periporo_test_suite(unit
   unit/test_plugins.cpp
   unit/test_geometry.cpp
   unit/test_surface_loads.cpp
-  unit/test_hencky.cpp)
+  unit/test_hencky.cpp
+  unit/test_scene_parameters.cpp)
 periporo_test_suite(verification
   verification/test_affine_patch.cpp
   verification/test_quadratic_patch.cpp
@@ -52,11 +53,14 @@ periporo_test_suite(verification
   verification/test_verification_problems.cpp
   verification/test_friction.cpp
   verification/test_re_reference.cpp
-  verification/test_bond_failure.cpp)
+  verification/test_bond_failure.cpp
+  verification/test_stages_events.cpp
+  verification/test_contact.cpp)
 target_link_libraries(test_verification PRIVATE periporo_verification)
 periporo_test_suite(regression
   regression/test_determinism.cpp
   regression/test_bad_input.cpp
-  regression/test_shear_bands.cpp)
+  regression/test_shear_bands.cpp
+  regression/test_sainte_monique.cpp)
 
 add_subdirectory(cli)

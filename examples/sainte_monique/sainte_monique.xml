@@ -16,6 +16,9 @@
     the whole soil; a plateau of 335 m behind the crest (10 834 points at dx = 0.75,
     the paper's 10 800); the eroded toe is the lowest 3 m of the slope cut back to a
     vertical face (a triangle of soil removed by the brook);
+  - the lattice fills the polygon with points at cell centres, so the plateau's top is
+    the top of the highest row of cells, top = 17.25 m at dx = 0.75 (16.5 m at 1.5);
+    the initial stress takes its depth from there;
   - the soil is a saturated clay in an undrained total-stress analysis (phi = 0 with
     the undrained cohesion): the inertia uses the mixture density
     (1 - 0.2) 1600 + 0.2 x 1000 = 1480 kg/m^3; K0 = 0.5 acts on the effective stresses
@@ -33,19 +36,25 @@
     and lift off; left side: roller (u_x = 0) on the first column of points;
   - time step: automatic (0.8 x the estimate that includes the stabilisation
     stiffness); the paper's 1e-4 s with set integrator.time_step=1e-4;
-  - stabilisation coefficient 0.1 (docs/verification.md: 0.5 over-predicts collapse
-    loads, 0 leaves zero-energy modes); no bond failure and no contact by default:
-    the runs with both are in the docs page (set bond_failure / contact below).
+  - stabilisation: C_s = 0.5 with the split modulus (the shear modulus on the whole
+    non-affine part z, the elastic one on its bond-parallel part). At nu = 0.495 the
+    elastic penalty is 100x the shear stiffness and locks the slide; the shear-only
+    penalty leaves pressure checkerboards (76 % error in the equilibrated stress at
+    C_s = 0.1); split 0.5 gives the geostatic state to 0.25 % (the docs page has the
+    whole trade-off, which decides how far the slope fails);
+  - no bond failure and no contact by default: the runs with both are in the docs page
+    (add <bond_failure critical_stretch=".."/> and a short_range_contact boundary).
 -->
 <periporo dimension="2" title="paper example 2: Sainte-Monique retrogressive slope failure">
   <parameters dx="0.75" H="17" angle="24" plateau="335" erosion="3"
-              c0="35e3" stabilization="0.1" equilibration="10"
-              crest="plateau" face_foot="plateau + (H - erosion) / tan(angle*deg)"/>
+              c0="35e3" stabilization="0.5" equilibration="10"
+              crest="plateau" face_foot="plateau + (H - erosion) / tan(angle*deg)"
+              top="ceil(H / dx - 0.5) * dx"/>
   <plugins><plugin name="drucker_prager"/></plugins>
 
   <discretization spacing="${dx}" horizon_ratio="3.015" partial_volume="linear"/>
   <influence type="constant"/>
-  <stabilization coefficient="${stabilization}" modulus="shear"/>
+  <stabilization coefficient="${stabilization}" modulus="split"/>
 
   <materials>
     <material name="clay" type="drucker_prager" density="1480"
@@ -67,7 +76,7 @@
     </region>
   </regions>
 
-  <initial_stress type="geostatic" surface="0 ${H}  ${crest} ${H}  ${face_foot} ${erosion}"
+  <initial_stress type="geostatic" surface="0 ${top}  ${crest} ${top}  ${face_foot} ${erosion}"
                   K0="0.5" water_density="1000" gravity="9.81"/>
 
   <stages>

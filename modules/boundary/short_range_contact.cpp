@@ -5,8 +5,11 @@
 //   b_i += (k / delta) (r_c - |y_ij|) (y_i - y_j)/|y_ij| V_j,   y = current positions,
 // with k = stiffness_factor x the bond micromodulus c of the stable-time-step estimate
 // (c = 8 M / (pi delta^3) in 2D, 10 M / (pi delta^4) in 3D): with factor 1 a contact
-// pair is as stiff as the softest bond (length delta), so the estimated step stays
-// valid when r_c < dx (a point then has few contact partners).
+// pair is as stiff as the softest bond (length delta). That is too soft to stop an
+// impact (two blocks meeting at 7 m/s interpenetrated by 3 dx, tests/verification/
+// test_contact.cpp); the default 10 stops them at 0.3 dx, and a pair is then still
+// softer than the ~28 bonds of a 2D family together (m = 3), so the estimated step
+// (which is 2x conservative, docs/verification.md) holds when r_c < dx.
 // Frictionless; the forces are pairwise equal and opposite (momentum is conserved).
 // Bonded pairs are excluded: their interaction is the material's.
 // The pairs are found each step on a uniform grid of cell size >= r_c over the current
@@ -35,10 +38,10 @@ class ShortRangeContact final : public BoundaryCondition {
                           "keep it below dx so that an intact lattice feels none).")
         .positive()
         .optional();
-    s.real("stiffness_factor", "", "Penalty k as a multiple of the bond micromodulus of the time-step "
-                                   "estimate (<= 1 keeps that estimate valid).")
+    s.real("stiffness_factor", "", "Penalty k as a multiple of the bond micromodulus c/delta of the time-step "
+                                   "estimate (1: as stiff as the softest bond; much above 10 lower the safety factor).")
         .positive()
-        .default_value("1");
+        .default_value("10");
     return s;
   }
   static const char* summary() {

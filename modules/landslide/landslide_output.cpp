@@ -37,7 +37,7 @@ class LandslideOutput final : public Output {
     s.real("displacement_threshold", "m", "A point displaced more than this belongs to the slide (retrogression: "
                                           "initial crest to the farthest such point).")
         .positive()
-        .default_value("0.5");
+        .default_value("1");
     s.real("horst_prominence", "m", "A horst stands at least this much above the profile on both sides "
                                     "(default 2 dx).")
         .positive()
@@ -67,6 +67,7 @@ class LandslideOutput final : public Output {
   void open(const std::filesystem::path& directory) override {
     directory_ = directory;
     history_.open(directory / "landslide.csv", "step,time,kinetic_energy,retrogression,run_out,max_displacement");
+    // retrogression: the largest so far (the scarp does not heal)
     profiles_.open(directory / "surface_profiles.csv", "step,time,x,height");
     horsts_.open(directory / "horsts.csv", "step,time,x,height,left_flank_deg,right_flank_deg,apex_deg");
     start_ = std::chrono::steady_clock::now();
@@ -91,12 +92,14 @@ class LandslideOutput final : public Output {
     std::getline(in, line);
     while (std::getline(in, line)) {
       std::stringstream row(line);
-      std::string step, t, e;
+      std::string step, t, e, retro;
       std::getline(row, step, ',');
       std::getline(row, t, ',');
       std::getline(row, e, ',');
+      std::getline(row, retro, ',');
       times_.push_back(std::stod(t));
       kinetic_.push_back(std::stod(e));
+      last_retrogression_ = std::stod(retro);
     }
     while (next_profile_ < profile_times_.size() && profile_times_[next_profile_] <= m.time + 1e-12) ++next_profile_;
     start_ = std::chrono::steady_clock::now();
@@ -111,7 +114,10 @@ class LandslideOutput final : public Output {
     const double e = m.kinetic_energy();
     times_.push_back(m.time);
     kinetic_.push_back(e);
-    last_retrogression_ = retrogression(m, reference_, threshold_, start_displacement_);
+    // The farthest back the slide has reached so far: a scarp does not heal, while the
+    // elastic ringing of the undamped layer moves points back and forth.
+    const double now = retrogression(m, reference_, threshold_, start_displacement_);
+    if (std::isnan(last_retrogression_) || now > last_retrogression_) last_retrogression_ = now;
     last_run_out_ = run_out(m, reference_);
     history_.row() << m.step << ',' << m.time << ',' << e << ',' << last_retrogression_ << ',' << last_run_out_ << ','
                    << largest;
@@ -131,7 +137,7 @@ class LandslideOutput final : public Output {
     out << "landslide measures (modules/landslide), up to t = " << (times_.empty() ? 0.0 : times_.back()) << " s\n";
     out << "initial crest x = " << reference_.crest_x << " m, initial front x = " << reference_.front_x
         << " m, plateau height = " << reference_.plateau_height << " m\n";
-    out << "retrogression (crest to farthest point displaced > " << threshold_ << " m): " << last_retrogression_
+    out << "retrogression (crest to the farthest point displaced > " << threshold_ << " m so far): " << last_retrogression_
         << " m\n";
     out << "run-out (advance of the front): " << last_run_out_ << " m\n";
     const auto collapses = find_collapses(times_, kinetic_, fraction_, separation_);

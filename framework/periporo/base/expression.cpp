@@ -114,7 +114,8 @@ class Parser {
     static const std::map<std::string, double (*)(double)> one = {
         {"sin", std::sin},   {"cos", std::cos},   {"tan", std::tan}, {"asin", std::asin},
         {"acos", std::acos}, {"atan", std::atan}, {"sqrt", std::sqrt}, {"exp", std::exp},
-        {"log", std::log},   {"abs", std::fabs}};
+        {"log", std::log},   {"abs", std::fabs}, {"floor", std::floor}, {"ceil", std::ceil},
+        {"round", std::round}};
     if (const auto it = one.find(f); it != one.end()) {
       if (args.size() != 1) fail(f + " takes one argument");
       const double v = it->second(args[0]);
@@ -127,7 +128,7 @@ class Parser {
       for (double a : args) v = f == "min" ? std::min(v, a) : std::max(v, a);
       return v;
     }
-    fail("unknown function '" + f + "'; known: sin cos tan asin acos atan sqrt exp log abs min max");
+    fail("unknown function '" + f + "'; known: sin cos tan asin acos atan sqrt exp log abs floor ceil round min max");
   }
 
   const std::string& s_;

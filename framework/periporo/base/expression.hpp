@@ -1,5 +1,6 @@
 // Arithmetic expressions in scene attributes: numbers, named values, + - * / ^,
-// parentheses and the functions sin cos tan asin acos atan sqrt exp log abs min max.
+// parentheses and the functions sin cos tan asin acos atan sqrt exp log abs floor ceil
+// round min max.
 // Angles are radians; the constants pi and deg (= pi/180) let a scene write tan(24*deg).
 #pragma once
 

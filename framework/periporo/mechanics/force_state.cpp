@@ -49,6 +49,46 @@ PERIPORO_ALWAYS_INLINE void force_chunk(Model& m, Size begin, Size end) {
   }
 }
 
+// The extra penalty on the bond-parallel part of z (modulus "split", numerics.md 2.2
+// and docs/design.md): r_i G^e_i w (z_i . e) e with e = Y/|Y| and G^e the elastic
+// (not yield-reduced) modulus, so that a yielding_factor < 1 softens only the shear
+// part of the penalty while pressure modes stay controlled; for both ends of each bond
+// (z_j seen from i is Y - F_j xi). A central pair force: it conserves linear and angular
+// momentum. Added to L after force_chunk.
+template <int D>
+PERIPORO_ALWAYS_INLINE void stretch_penalty_chunk(Model& m, Size begin, Size end) {
+  const auto& bonds = m.bonds;
+  const double* X = m.reference_position.data();
+  const double* x = m.position.data();
+  const double* G = m.elastic_stabilization_modulus.data();
+  const double* r = m.stabilization_stretch_ratio.data();
+  double* L = m.force_density.data();
+  for (Size i = begin; i < end; ++i) {
+    const Mat<D> Fi = m.deformation_gradient[i].template topLeftCorner<D, D>();
+    const double gi = r[i] * G[i];
+    Vec<D> sum = Vec<D>::Zero();
+    for (Size b = bonds.offset[i]; b < bonds.offset[i + 1]; ++b) {
+      const Index j = bonds.neighbor[b];
+      const Vec<D> xi = vec_at<D>(X, j) - vec_at<D>(X, i);
+      const Vec<D> Y = vec_at<D>(x, j) - vec_at<D>(x, i);
+      const double length = Y.norm();
+      if (length == 0) continue;
+      const Vec<D> e = Y / length;
+      const Mat<D> Fj = m.deformation_gradient[j].template topLeftCorner<D, D>();
+      const double along = gi * (Y - Fi * xi).dot(e) + r[j] * G[j] * (Y - Fj * xi).dot(e);
+      sum += (bonds.weight[b] * along) * e;
+    }
+    vec_at<D>(L, i) += sum;
+  }
+}
+
+PERIPORO_MULTIVERSION void stretch_penalty_chunk_2d(Model& m, Size begin, Size end) {
+  stretch_penalty_chunk<2>(m, begin, end);
+}
+PERIPORO_MULTIVERSION void stretch_penalty_chunk_3d(Model& m, Size begin, Size end) {
+  stretch_penalty_chunk<3>(m, begin, end);
+}
+
 PERIPORO_MULTIVERSION void force_chunk_2d(Model& m, Size begin, Size end) { force_chunk<2, false>(m, begin, end); }
 PERIPORO_MULTIVERSION void force_chunk_3d(Model& m, Size begin, Size end) { force_chunk<3, false>(m, begin, end); }
 PERIPORO_MULTIVERSION void stabilized_force_chunk_2d(Model& m, Size begin, Size end) {
@@ -68,7 +108,12 @@ void compute_force_density(Model& model) {
   const bool stabilized = model.stabilization.coefficient > 0;
   auto* chunk = model.dimension == 2 ? (stabilized ? stabilized_force_chunk_2d : force_chunk_2d)
                                      : (stabilized ? stabilized_force_chunk_3d : force_chunk_3d);
-  parallel_for_chunks(model.point_count(), [&](Size begin, Size end) { chunk(model, begin, end); });
+  const bool split = stabilized && !model.stabilization_stretch_ratio.empty();
+  auto* extra = model.dimension == 2 ? stretch_penalty_chunk_2d : stretch_penalty_chunk_3d;
+  parallel_for_chunks(model.point_count(), [&](Size begin, Size end) {
+    chunk(model, begin, end);
+    if (split) extra(model, begin, end);
+  });
 }
 
 }  // namespace periporo

@@ -25,8 +25,12 @@ double stable_time_step(const Model& m) {
         r2 += x * x;
       }
       // The bond-based part uses the full V_j (beta <= 1 makes this conservative).
-      stiffness += m.volume[j] * c / std::sqrt(r2) +
-                   m.bonds.weight[b] * (m.stabilization_modulus[i] + m.stabilization_modulus[j]);
+      const auto G = [&](Index k) {  // the stiffest part of the penalty: bond-parallel with the split modulus
+        return m.stabilization_modulus[k] + (m.stabilization_stretch_ratio.empty()
+                                                 ? 0.0
+                                                 : m.stabilization_stretch_ratio[k] * m.elastic_stabilization_modulus[k]);
+      };
+      stiffness += m.volume[j] * c / std::sqrt(r2) + m.bonds.weight[b] * (G(static_cast<Index>(i)) + G(j));
     }
     if (stiffness > 0) dt = std::min(dt, std::sqrt(2.0 * m.density[i] / stiffness));
   }

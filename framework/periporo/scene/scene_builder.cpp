@@ -101,19 +101,27 @@ class SceneReader : private ElementReader {
     lattice_.jitter = p.real("jitter");
     lattice_.seed = static_cast<unsigned>(p.integer("seed"));
 
-    const auto stab = doc_.root().child("stabilization");
-    if (stab) expect_children(stab, {});
-    const Parameters sp = stab ? params(stab, scene_schema::stabilization())
-                               : validate_parameters(scene_schema::stabilization(), {},
-                                                     where(doc_.root()), dimension_);
-    m.stabilization.coefficient = sp.real("coefficient");
-    m.stabilization.yielding_factor = sp.real("yielding_factor");
-    m.stabilization.shear_modulus = sp.string("modulus") == "shear";
+    m.stabilization = read_stabilization(doc_.root().child("stabilization"));
 
     if (const auto failure = doc_.root().child("bond_failure")) {
       expect_children(failure, {});
       m.bond_failure.critical_stretch = params(failure, scene_schema::bond_failure()).real("critical_stretch");
     }
+  }
+
+  // A <stabilization> element (or the defaults when it is absent).
+  Stabilization read_stabilization(const pugi::xml_node& n) const {
+    if (n) expect_children(n, {});
+    const Parameters sp = n ? params(n, scene_schema::stabilization())
+                            : validate_parameters(scene_schema::stabilization(), {}, where(doc_.root()), dimension_);
+    Stabilization s;
+    s.coefficient = sp.real("coefficient");
+    s.yielding_factor = sp.real("yielding_factor");
+    const std::string modulus = sp.string("modulus");
+    s.modulus = modulus == "shear"   ? Stabilization::Modulus::shear
+                : modulus == "split" ? Stabilization::Modulus::split
+                                     : Stabilization::Modulus::elastic;
+    return s;
   }
 
   void read_materials(Model& m) {
@@ -557,8 +565,7 @@ std::vector<SceneElementDoc> scene_element_docs() {
       {"periporo/initial_stress", "In-situ stress at t = 0, encoded in each material's state "
                                   "(materials without initial-stress support refuse it).", initial_stress()},
       {"periporo/stages/stage", "A preparatory stage before t = 0 with its own <integrator> child (whose end_time "
-                                "is the stage's duration), e.g. damped equilibration under gravity. Stages run in "
-                                "order on negative times; outputs begin at t = 0.", stage()},
+                                "is the stage's duration), e.g. damped equilibration under gravity. Stages run in order on negative times; outputs begin at t = 0.", stage()},
       {"periporo/boundary_conditions/boundary", "Attributes that every boundary condition takes besides "
                                                 "those of its type. Several conditions may share a name: an "
                                                 "event removes them together.", boundary_common()},

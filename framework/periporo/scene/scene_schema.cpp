@@ -62,11 +62,13 @@ ParameterSchema stabilization() {
       .at_least(0)
       .at_most(1)
       .default_value("1");
-  s.choice("modulus", {"elastic", "shear"},
+  s.choice("modulus", {"elastic", "shear", "split"},
            "Which stiffness G_i scales with: elastic, 9K (3D) or 4(lambda+mu) (plane strain), the isotropic "
-           "elastic tensor (Wan et al.); shear, the same for lambda = 0: 6 mu (3D) or 4 mu (plane strain). "
-           "For nearly incompressible materials the elastic choice is lambda/mu times stiffer than the "
-           "shear stiffness and locks slip mechanisms (100x at nu = 0.495).")
+           "elastic tensor (Wan et al.); shear, the same for lambda = 0: 6 mu (3D) or 4 mu (plane strain); "
+           "split, the shear value on all of z and the elastic value on its bond-parallel part (a central "
+           "force). For nearly incompressible materials elastic is lambda/mu times stiffer than shear and "
+           "locks slip mechanisms (100x at nu = 0.495), shear leaves pressure checkerboards; split is meant "
+           "to avoid both (docs/examples/sainte_monique.md).")
       .default_value("elastic");
   return s;
 }

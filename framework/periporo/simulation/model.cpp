@@ -39,24 +39,40 @@ double stabilization_stiffness(int dimension, const ElasticModuli& e, bool shear
   if (shear_only) return dimension == 3 ? 6.0 * e.shear : 4.0 * e.shear;
   return dimension == 3 ? 9.0 * e.bulk : 4.0 * (e.bulk + e.shear / 3.0);
 }
+
+// (elastic - shear) / shear stiffness: lambda/mu (2D), 1.5 lambda/mu (3D).
+double stretch_ratio(int dimension, const ElasticModuli& e) {
+  const double lambda = e.bulk - 2.0 * e.shear / 3.0;
+  return (dimension == 3 ? 1.5 : 1.0) * lambda / e.shear;
+}
 }  // namespace
 
 void Model::prepare() {
-  const std::vector<double> weighted_volume = compute_shape_tensors(*this);
-  for (Size i = 0; i < point_count(); ++i) {
-    const auto& mat = materials[static_cast<Size>(material_of[i])];
-    stabilization_modulus[i] = stabilization.coefficient *
-                               stabilization_stiffness(dimension, mat.moduli, stabilization.shear_modulus) /
-                               weighted_volume[i];
-  }
-  elastic_stabilization_modulus = stabilization_modulus;
-  reference_weighted_volume = weighted_volume;
+  reference_weighted_volume = compute_shape_tensors(*this);
+  set_stabilization(stabilization);
   for (auto& mat : materials) {
     mat.state_stride = mat.model->state_size();
     mat.state.assign(mat.points.size() * mat.state_stride, 0.0);
     if (mat.state_stride > 0) mat.model->initialize_state(mat.state.data(), mat.points.size());
   }
   classify_boundaries();
+}
+
+void Model::set_stabilization(const Stabilization& s) {
+  stabilization = s;
+  const bool shear_only = s.modulus != Stabilization::Modulus::elastic;
+  for (Size i = 0; i < point_count(); ++i) {
+    const auto& mat = materials[static_cast<Size>(material_of[i])];
+    const bool free_particle = !detached.empty() && detached[i];
+    stabilization_modulus[i] = free_particle ? 0.0
+                                             : s.coefficient * stabilization_stiffness(dimension, mat.moduli, shear_only) /
+                                                   reference_weighted_volume[i];
+  }
+  stabilization_stretch_ratio.clear();
+  if (s.modulus == Stabilization::Modulus::split)
+    for (Size i = 0; i < point_count(); ++i)
+      stabilization_stretch_ratio.push_back(stretch_ratio(dimension, materials[static_cast<Size>(material_of[i])].moduli));
+  elastic_stabilization_modulus = stabilization_modulus;
 }
 
 void Model::classify_boundaries() {
@@ -197,16 +213,20 @@ double stabilization_energy_of(const Model& m) {
   const double* X = m.reference_position.data();
   const double* x = m.position.data();
   return deterministic_sum(m.point_count(), [&](Size i) {
-    if (m.stabilization_modulus[i] == 0.0) return 0.0;
+    if (m.elastic_stabilization_modulus[i] == 0.0) return 0.0;
     const Mat<D> F = m.deformation_gradient[i].template topLeftCorner<D, D>();
+    const double r = m.stabilization_stretch_ratio.empty() ? 0.0 : m.stabilization_stretch_ratio[i];
     double sum = 0;
     for (Size b = m.bonds.offset[i]; b < m.bonds.offset[i + 1]; ++b) {
       const Index j = m.bonds.neighbor[b];
       const Vec<D> xi = vec_at<D>(X, j) - vec_at<D>(X, i);
-      const Vec<D> z = vec_at<D>(x, j) - vec_at<D>(x, i) - F * xi;
-      sum += m.bonds.weight[b] * z.squaredNorm();
+      const Vec<D> Y = vec_at<D>(x, j) - vec_at<D>(x, i);
+      const Vec<D> z = Y - F * xi;
+      const double along = r > 0 && Y.norm() > 0 ? z.dot(Y) / Y.norm() : 0.0;
+      sum += m.bonds.weight[b] * (m.stabilization_modulus[i] * z.squaredNorm() +
+                                  r * m.elastic_stabilization_modulus[i] * along * along);
     }
-    return 0.5 * m.stabilization_modulus[i] * sum * m.volume[i];
+    return 0.5 * sum * m.volume[i];
   });
 }
 }  // namespace

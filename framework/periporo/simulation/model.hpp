@@ -48,9 +48,12 @@ struct EnergyLedger {
 struct Stabilization {
   double coefficient = 0;      // C_s; 0 switches the term off
   double yielding_factor = 1;  // factor on G_i where the material yields
-  // G_i = C_s 9K/m_i (3D), C_s 4(lambda + mu)/m_i (plane strain) with the elastic
-  // modulus; with the shear modulus the same for lambda = 0: 6 mu/m_i, 4 mu/m_i.
-  bool shear_modulus = false;
+  // Which modulus G_i scales with: elastic, C_s 9K/m_i (3D) or C_s 4(lambda + mu)/m_i
+  // (plane strain); shear, the same for lambda = 0: 6 mu/m_i, 4 mu/m_i; split, the shear
+  // value on all of z plus the difference to the elastic value on the bond-parallel
+  // part of z only (Model::stabilization_stretch_ratio).
+  enum class Modulus { elastic, shear, split };
+  Modulus modulus = Modulus::elastic;
 };
 
 // Optional bond failure (mechanics/bond_failure.hpp): critical stretch s_c; 0: off.
@@ -87,6 +90,9 @@ class Model {
   std::vector<double> shape_tensor_inverse;      // K^-1, D*D each
   std::vector<double> stabilization_modulus;     // G_i, this step
   std::vector<double> elastic_stabilization_modulus;  // G_i of the elastic material
+  // With the split modulus: r_i, the extra penalty on the bond-parallel part of z is
+  // r_i G_i (r = lambda/mu in plane strain, 1.5 lambda/mu in 3D); empty otherwise.
+  std::vector<double> stabilization_stretch_ratio;
   std::vector<double> reference_weighted_volume;      // m_i = sum_j w |xi|^2 (in G_i)
   std::vector<Mat3> deformation_gradient;        // F at the current step
   std::vector<Mat3> previous_deformation_gradient;
@@ -109,6 +115,9 @@ class Model {
   void allocate(Size n);
   // Shape tensors, stabilisation moduli, F = 1 and the material states (after bonds).
   void prepare();
+  // Sets the stabilisation and recomputes G_i (and r_i) from the current reference
+  // weighted volumes (a stage may use its own; detached points keep G = 0).
+  void set_stabilization(const Stabilization& s);
 
   // F from the current positions, the stress update, and the internal force density L.
   void compute_internal_force(double dt);

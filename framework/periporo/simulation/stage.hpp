@@ -5,7 +5,9 @@
 // run one after another on negative times: with durations T1, T2 the first covers
 // [-T1-T2, -T2), the second [-T2, 0). A stage may end by re-referencing (numerics.md
 // 5.4, step 3: the equilibrated configuration becomes the reference, u = v = 0) and by
-// checking equilibrium. Outputs and checkpoints belong to the main run only.
+// checking equilibrium. (A stage's own stabilisation was tried and left out: the
+// equilibrated state leans on the penalty forces, and switching G at t = 0 put it out
+// of balance by 100 % of gravity in the Sainte-Monique slope.) Outputs and checkpoints belong to the main run only.
 //
 // An event changes the scene at a given time: it removes a named boundary condition
 // (for instance the retaining support of a slope at t = 0). Events fire before the first

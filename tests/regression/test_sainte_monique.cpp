@@ -1,0 +1,100 @@
+// The paper's example 2 (examples/sainte_monique/sainte_monique.xml, issue 5) at the
+// sizes ctest can afford:
+// - after the equilibration stage (dx = 0.75 m, the paper's resolution) the plateau's
+//   interior (2 horizons from ground and base) is geostatic: total vertical stress within 2 % of rho g depth, effective
+//   horizontal stress within 2 % of K0 times the effective vertical one (pore pressure
+//   rho_w g depth), no yielded point, kinetic energy at rest (< 1e-6 of the stored);
+// - the coarse slope (dx = 1 m; at 1.5 m the slide does not reach the crest, see
+//   docs/examples/sainte_monique.md) after the retaining support is removed: the failure
+//   starts at the toe (at 0.5 s every point displaced by more than 1 m since t = 0 lies
+//   in front of the crest), the crest retreats (the slide reaches behind it, by more
+//   than 2 dx), the front advances, and nothing goes unstable over 6 s.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+#include "modules/landslide/landslide_measures.hpp"
+#include "periporo/base/temporary_directory.hpp"
+#include "periporo/simulation/model.hpp"
+#include "scene_fixture.hpp"
+
+using namespace periporo;
+
+namespace {
+
+const std::filesystem::path scene_file = std::filesystem::path(PERIPORO_SOURCE_DIR) / "examples/sainte_monique/sainte_monique.xml";
+
+Scene build(const std::vector<std::string>& overrides) {
+  testing::Environment env;
+  SceneOptions options;
+  options.overrides = overrides;
+  // No outputs: the tests read the model.
+  options.overrides.push_back("outputs/output[vtk].at=38");
+  return build_scene_from_file(scene_file, env.registry, env.plugins, options);
+}
+
+}  // namespace
+
+TEST_CASE("Sainte-Monique: the slope after equilibration is geostatic and at rest") {
+  Scene scene = build({"integrator.end_time=1e-9"});  // one main step: the stage is what counts
+  Simulation& sim = *scene.simulation;
+  const TemporaryDirectory scratch("periporo_slope_equilibrium");
+  sim.run(scratch.path());
+  const Model& m = sim.model;
+  REQUIRE(sim.stage_reports.size() == 1);
+  const double rho = 1480, rho_w = 1000, g = 9.81, K0 = 0.5;
+  const double top = std::ceil(17 / m.spacing - 0.5) * m.spacing;
+  double worst_v = 0, worst_h = 0;
+  Size checked = 0;
+  for (Size i = 0; i < m.point_count(); ++i) {
+    const double x = m.reference_position[2 * i], y = m.reference_position[2 * i + 1];
+    const double depth = top - y;
+    // The interior: 2 horizons from the ground and from the base (the support there acts
+    // on the bottom row only; numerics.md 5.1: a nonlocal skin needs 2 delta).
+    if (x < 50 || x > 250 || depth < 2 * m.horizon || y < 2 * m.horizon) continue;
+    const Mat3 F = m.deformation_gradient[i];
+    const Mat3 sigma = m.piola_stress[i] * F.transpose() / F.determinant();
+    const double sv = -rho * g * depth, u = rho_w * g * depth;
+    worst_v = std::max(worst_v, std::abs(sigma(1, 1) - sv) / std::abs(sv));
+    worst_h = std::max(worst_h, std::abs((sigma(0, 0) + u) - K0 * (sv + u)) / std::abs(K0 * (sv + u)));
+    ++checked;
+  }
+  std::vector<double> yielded(m.point_count());
+  const StressUpdate batch = m.material_batch(0);
+  m.materials[0].model->evaluate_output(batch, 4, yielded.data());
+  double any_yielded = 0;
+  for (double f : yielded) any_yielded += f;
+  const double kinetic = sim.stage_reports.front().kinetic_energy;
+  INFO(checked << " interior points; worst sigma_v error " << worst_v << ", worst sigma_h' error " << worst_h
+               << "; yielded " << any_yielded << "; kinetic " << kinetic << " J/m, stored " << m.stored_energy()
+               << "; out of balance " << sim.stage_reports.front().out_of_balance);
+  CHECK(checked > 1000);
+  CHECK(worst_v < 0.02);
+  CHECK(worst_h < 0.02);
+  CHECK(any_yielded == 0);
+  CHECK(kinetic < 1e-6 * m.stored_energy());
+}
+
+TEST_CASE("Sainte-Monique, coarse: failure starts at the toe and retreats behind the crest, stably") {
+  Scene scene = build({"parameters.dx=1.0", "integrator.end_time=6"});
+  Simulation& sim = *scene.simulation;
+  const Model& m = sim.model;
+  const SlopeReference ref = slope_reference(m);
+  const TemporaryDirectory scratch("periporo_slope_coarse");
+  std::vector<double> start;
+  double early = std::nan(""), later = -1e9, front = 0;
+  sim.run(scratch.path(), [&](const Progress& p) {
+    if (!p.stage.empty()) return;
+    if (start.empty()) start = m.displacement;  // the state at t = 0 (after the first step: < 1 mm)
+    if (std::isnan(early) && p.time >= 0.5) early = retrogression(m, ref, 1.0, start);
+    if (p.time >= 0.5) later = std::max(later, retrogression(m, ref, 1.0, start));
+    front = run_out(m, ref);
+  });
+  INFO("crest x " << ref.crest_x << " m; retrogression at 0.5 s " << early << " m, largest later " << later
+                  << " m; run-out at 6 s " << front << " m");
+  CHECK(early < 0);   // the moving mass starts in front of the crest: at the toe
+  CHECK(later > 2 * m.spacing);  // and reaches behind the crest
+  CHECK(front > 0.5);
+  CHECK(m.time == Approx(6));  // no instability stopped the run
+}
