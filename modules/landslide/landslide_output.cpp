@@ -42,10 +42,10 @@ class LandslideOutput final : public Output {
                                     "(default 2 dx).")
         .positive()
         .optional();
-    s.real("collapse_fraction", "", "A collapse is a kinetic-energy peak above this fraction of the largest.")
+    s.real("collapse_fraction", "", "A collapse is a kinetic-energy peak above this fraction of the largest (an undamped layer rings: lower values count the ringing).")
         .positive()
         .at_most(1)
-        .default_value("0.1");
+        .default_value("0.5");
     s.real("collapse_separation", "s", "Peaks closer in time than this (or without a fall to half between them) "
                                        "count as one collapse.")
         .non_negative()

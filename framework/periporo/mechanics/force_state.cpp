@@ -49,12 +49,20 @@ PERIPORO_ALWAYS_INLINE void force_chunk(Model& m, Size begin, Size end) {
   }
 }
 
-// The extra penalty on the bond-parallel part of z (modulus "split", numerics.md 2.2
-// and docs/design.md): r_i G^e_i w (z_i . e) e with e = Y/|Y| and G^e the elastic
-// (not yield-reduced) modulus, so that a yielding_factor < 1 softens only the shear
-// part of the penalty while pressure modes stay controlled; for both ends of each bond
-// (z_j seen from i is Y - F_j xi). A central pair force: it conserves linear and angular
-// momentum. Added to L after force_chunk.
+// The extra penalty of the "split" modulus (docs/design.md, Stabilisation): on the
+// objective bond-length mismatch e_ij = |Y_ij| - |F_i xi_ij|, with the energy
+//   W_i = 1/2 r_i G^e_i sum_j w_ij e_ij^2        (G^e: the elastic, not yield-reduced G)
+// Its exact derivative has two parts: a central pair force r_i G^e_i w e n, n = Y/|Y|
+// (here, for both ends of each bond), and through F_i the stress-like tensor
+// S_i = dW_i/dF_i = -r_i G^e_i sum_j w e_ij m_ij (x) xi_ij, m = F xi/|F xi|, which
+// enters B_i like P_i (stretch_stress below). Being variational it conserves energy; an
+// earlier version that dropped S and used the non-affine part along n grew a flutter
+// instability after 10 s of the Sainte-Monique run.
+template <int D>
+PERIPORO_ALWAYS_INLINE double length_mismatch(const Vec<D>& Y, const Mat<D>& F, const Vec<D>& xi) {
+  return Y.norm() - (F * xi).norm();
+}
+
 template <int D>
 PERIPORO_ALWAYS_INLINE void stretch_penalty_chunk(Model& m, Size begin, Size end) {
   const auto& bonds = m.bonds;
@@ -73,13 +81,38 @@ PERIPORO_ALWAYS_INLINE void stretch_penalty_chunk(Model& m, Size begin, Size end
       const Vec<D> Y = vec_at<D>(x, j) - vec_at<D>(x, i);
       const double length = Y.norm();
       if (length == 0) continue;
-      const Vec<D> e = Y / length;
       const Mat<D> Fj = m.deformation_gradient[j].template topLeftCorner<D, D>();
-      const double along = gi * (Y - Fi * xi).dot(e) + r[j] * G[j] * (Y - Fj * xi).dot(e);
-      sum += (bonds.weight[b] * along) * e;
+      const double along = gi * length_mismatch<D>(Y, Fi, xi) + r[j] * G[j] * length_mismatch<D>(Y, Fj, xi);
+      sum += (bonds.weight[b] * along / length) * Y;
     }
     vec_at<D>(L, i) += sum;
   }
+}
+
+// S_i K_i^-1 added to B_i (see above).
+template <int D>
+void add_stretch_stress(Model& m) {
+  const auto& bonds = m.bonds;
+  const double* X = m.reference_position.data();
+  const double* x = m.position.data();
+  parallel_for_chunks(m.point_count(), [&](Size begin, Size end) {
+    for (Size i = begin; i < end; ++i) {
+      const double gi = m.stabilization_stretch_ratio[i] * m.elastic_stabilization_modulus[i];
+      if (gi == 0) continue;
+      const Mat<D> F = m.deformation_gradient[i].template topLeftCorner<D, D>();
+      Mat<D> S = Mat<D>::Zero();
+      for (Size b = bonds.offset[i]; b < bonds.offset[i + 1]; ++b) {
+        const Index j = bonds.neighbor[b];
+        const Vec<D> xi = vec_at<D>(X, j) - vec_at<D>(X, i);
+        const Vec<D> Fxi = F * xi;
+        const double affine = Fxi.norm();
+        if (affine == 0) continue;
+        const double e = (vec_at<D>(x, j) - vec_at<D>(x, i)).norm() - affine;
+        S.noalias() -= (gi * bonds.weight[b] * e / affine) * Fxi * xi.transpose();
+      }
+      mat_at<D>(m.bond_operator.data(), i) += S * mat_at<D>(m.shape_tensor_inverse.data(), i);
+    }
+  });
 }
 
 PERIPORO_MULTIVERSION void stretch_penalty_chunk_2d(Model& m, Size begin, Size end) {
@@ -102,6 +135,8 @@ PERIPORO_MULTIVERSION void stabilized_force_chunk_3d(Model& m, Size begin, Size 
 
 void compute_bond_operator(Model& model) {
   model.dimension == 2 ? bond_operator<2>(model) : bond_operator<3>(model);
+  if (model.stabilization.coefficient > 0 && !model.stabilization_stretch_ratio.empty())
+    model.dimension == 2 ? add_stretch_stress<2>(model) : add_stretch_stress<3>(model);
 }
 
 void compute_force_density(Model& model) {

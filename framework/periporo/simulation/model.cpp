@@ -222,9 +222,9 @@ double stabilization_energy_of(const Model& m) {
       const Vec<D> xi = vec_at<D>(X, j) - vec_at<D>(X, i);
       const Vec<D> Y = vec_at<D>(x, j) - vec_at<D>(x, i);
       const Vec<D> z = Y - F * xi;
-      const double along = r > 0 && Y.norm() > 0 ? z.dot(Y) / Y.norm() : 0.0;
+      const double mismatch = r > 0 ? Y.norm() - (F * xi).norm() : 0.0;  // the split term's e
       sum += m.bonds.weight[b] * (m.stabilization_modulus[i] * z.squaredNorm() +
-                                  r * m.elastic_stabilization_modulus[i] * along * along);
+                                  r * m.elastic_stabilization_modulus[i] * mismatch * mismatch);
     }
     return 0.5 * sum * m.volume[i];
   });

@@ -50,8 +50,8 @@ struct Stabilization {
   double yielding_factor = 1;  // factor on G_i where the material yields
   // Which modulus G_i scales with: elastic, C_s 9K/m_i (3D) or C_s 4(lambda + mu)/m_i
   // (plane strain); shear, the same for lambda = 0: 6 mu/m_i, 4 mu/m_i; split, the shear
-  // value on all of z plus the difference to the elastic value on the bond-parallel
-  // part of z only (Model::stabilization_stretch_ratio).
+  // value on all of z plus the difference to the elastic value on the bond-length
+  // mismatch |Y| - |F xi| (Model::stabilization_stretch_ratio, mechanics/force_state.cpp).
   enum class Modulus { elastic, shear, split };
   Modulus modulus = Modulus::elastic;
 };
@@ -90,8 +90,8 @@ class Model {
   std::vector<double> shape_tensor_inverse;      // K^-1, D*D each
   std::vector<double> stabilization_modulus;     // G_i, this step
   std::vector<double> elastic_stabilization_modulus;  // G_i of the elastic material
-  // With the split modulus: r_i, the extra penalty on the bond-parallel part of z is
-  // r_i G_i (r = lambda/mu in plane strain, 1.5 lambda/mu in 3D); empty otherwise.
+  // With the split modulus: r_i, the extra penalty on the bond-length mismatch is
+  // r_i G^e_i (r = lambda/mu in plane strain, 1.5 lambda/mu in 3D); empty otherwise.
   std::vector<double> stabilization_stretch_ratio;
   std::vector<double> reference_weighted_volume;      // m_i = sum_j w |xi|^2 (in G_i)
   std::vector<Mat3> deformation_gradient;        // F at the current step
