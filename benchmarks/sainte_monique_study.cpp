@@ -8,6 +8,7 @@
 // usage: sainte_monique_study [--out DIR] [--threads N] NAME...   (no NAME: list them)
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -42,6 +43,10 @@ const std::vector<Configuration>& configurations() {
       {"case2_dx1.5", "c0 = 35 kPa, dx = 1.5 m", {"parameters.dx=1.5"}},
       {"case1_dx1.5", "c0 = 30 kPa, dx = 1.5 m", {"parameters.dx=1.5", "parameters.c0=30e3"}},
       {"case2_failure", "case 2 with bond failure (s_c = 0.05) and short-range contact", {}, 0.05},
+      {"case2_failure_0.02", "case 2 with bond failure (s_c = 0.02) and short-range contact", {}, 0.02},
+      {"shear_failure", "C_s = 0.1 shear modulus with bond failure (s_c = 0.05) and contact, 38 s",
+       {"parameters.stabilization=0.1", "stabilization.modulus=shear"}, 0.05},
+      {"stab_shear_0.1_38", "C_s = 0.1 shear modulus, 38 s", {"parameters.stabilization=0.1", "stabilization.modulus=shear"}},
       {"case2_paper_dt", "case 2 with the paper's dt = 1e-4 s, first 3.8 s", {"integrator.time_step=1e-4",
                                                                              "integrator.end_time=3.8"}},
       {"stab_elastic_0.5", "case 2, C_s = 0.5 elastic modulus, 11 s",
@@ -131,6 +136,10 @@ void run(const Configuration& c, const fs::path& out_root) {
               sim.model.spacing, sim.model.point_count(), sim.total_steps(), sim.time_step, stage_seconds, wall,
               summary_line(summary, "retrogression").c_str(), summary_line(summary, "run-out").c_str(),
               summary_line(summary, "collapses").c_str(), collapse_times(summary).c_str(), horst_angles(summary).c_str());
+  if (c.critical_stretch > 0)
+    std::printf("|   (%s: %zu of %zu bond directions broken, %zu points detached) |\n", c.name.c_str(),
+                sim.model.broken_bonds, sim.model.bonds.bond_count(),
+                static_cast<Size>(std::count(sim.model.detached.begin(), sim.model.detached.end(), 1)));
   std::fflush(stdout);
 }
 

@@ -3,7 +3,7 @@
 // and width, second-order work in the bands, wall time. The figures of
 // docs/examples/shear_bands.md come from this program.
 //
-// usage: shear_bands_study [resolution|stabilization|timing|single SPACING COEFFICIENT [YIELDING_FACTOR]]
+// usage: shear_bands_study [resolution|stabilization|timing|single SPACING COEFFICIENT [YIELDING_FACTOR [MODULUS]]]
 #include <tbb/global_control.h>
 
 #include <chrono>
@@ -42,10 +42,10 @@ int main(int argc, char** argv) {
   const double sigma = shear_bands::mohr_coulomb_peak_stress(1e5, 2e4, 35);
   std::printf("homogeneous plane-strain Mohr-Coulomb peak: %.1f kN/m (1 m wide specimen)\n", sigma / 1e3);
   std::printf("Roscoe 52.5 deg, Arthur 57.5 deg, Coulomb 62.5 deg (from the horizontal)\n\n");
-  if (what == "single" && (argc == 4 || argc == 5)) {
+  if (what == "single" && argc >= 4 && argc <= 6) {
     print_header();
     print_row(shear_bands::run_example(std::atof(argv[2]), std::atof(argv[3]), 1.025, true,
-                                       argc == 5 ? std::atof(argv[4]) : 1.0));
+                                       argc >= 5 ? std::atof(argv[4]) : 1.0, argc == 6 ? argv[5] : "elastic"));
   } else if (what == "resolution") {
     print_header();
     for (double dx : {0.05, 0.025, 0.0125}) print_row(shear_bands::run_example(dx, 0.02, 1.025));
@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
                   res.points, threads, res.wall_seconds);
     }
   } else {
-    std::fprintf(stderr, "usage: shear_bands_study [resolution|stabilization|timing|single DX C [YF]]\n");
+    std::fprintf(stderr, "usage: shear_bands_study [resolution|stabilization|timing|single DX C [YF [MODULUS]]]\n");
     return 2;
   }
   return 0;

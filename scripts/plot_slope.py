@@ -90,6 +90,10 @@ def plot_fields(folder, prefix, window, title):
                 values.append([math.hypot(float(p["displacement_x"]), float(p["displacement_y"])) for p in table])
             else:
                 values.append([float(p[field]) for p in table])
+        # The lattice spacing from the reference positions, for a marker one cell wide.
+        xs = sorted({round(float(p["Xx"]), 6) for p in snaps[0][1]})
+        dx = min(b - a for a, b in zip(xs, xs[1:])) if len(xs) > 1 else 1.0
+        marker = (0.9 * dx * 560.0 / (window[1] - window[0])) ** 2
         top = max(max(v) for v in values) or 1.0
         if field == "equivalent_plastic_shear_strain":
             top = min(top, 1.0)
@@ -98,7 +102,7 @@ def plot_fields(folder, prefix, window, title):
         for ax, (t, table), v in zip(axes, snaps, values):
             x = [float(p["x"]) for p in table]
             y = [float(p["y"]) for p in table]
-            sc = ax.scatter(x, y, c=v, s=1.2, vmin=0, vmax=top, cmap="viridis", marker="s", linewidths=0)
+            sc = ax.scatter(x, y, c=v, s=marker, vmin=0, vmax=top, cmap="viridis", marker="s", linewidths=0)
             ax.set_xlim(*window)
             ax.set_ylim(-1, 20)
             ax.set_aspect("equal")
@@ -121,7 +125,7 @@ def main():
     args = ap.parse_args()
     prefix = args.out or str(args.folder / "slope")
     crest, front, collapses = summary_values(args.folder)
-    window = args.window or (crest - 150, front + 60)
+    window = args.window or (crest - 100, front + 50)
     plot_profiles(args.folder, prefix, window, args.title)
     plot_history(args.folder, prefix, args.title, collapses)
     plot_fields(args.folder, prefix, window, args.title)

@@ -1,14 +1,34 @@
 #!/usr/bin/env bash
-# Quick start, part 1: installs what is missing, builds, runs the tutorial scene
-# (an elastic block squeezed between two platens) and plots its loading curve and
-# energy balance. Results: results/compression_block/ (VTK series snapshots.pvd for
-# ParaView, CSV histories, PNG plots).
+# Quick start, part 1: installs what is missing, builds, runs an example scene and plots
+# it. Without an argument: the tutorial scene (an elastic block squeezed between two
+# platens), its loading curve and energy balance, in results/compression_block/.
+#   bash scripts/run-example.sh sainte_monique   # the paper's example 2 (about 1-2 min)
+#   bash scripts/run-example.sh shear_bands      # the paper's example 1 (about 10 s)
+# Results: VTK series (.pvd for ParaView), CSV histories, PNG plots.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+example=${1:-tutorial}
 bash "$root/scripts/install-dependencies.sh"
 bash "$root/scripts/build.sh"
-out=$root/results/compression_block
-"$root/build/bin/periporo" run "$root/examples/tutorial/compression_block.xml" -o "$out" --overwrite
 # Debian's interpreter, where python3-matplotlib is installed (not a pyenv/venv python).
-/usr/bin/python3 "$root/scripts/plot_histories.py" "$out"
-echo "results in $out: open snapshots.pvd in ParaView; plots: $out/*.png"
+py=/usr/bin/python3
+case "$example" in
+  tutorial)
+    out=$root/results/compression_block
+    "$root/build/bin/periporo" run "$root/examples/tutorial/compression_block.xml" -o "$out" --overwrite
+    $py "$root/scripts/plot_histories.py" "$out" ;;
+  sainte_monique)
+    out=$root/results/sainte_monique
+    "$root/build/bin/periporo" run "$root/examples/sainte_monique/sainte_monique.xml" -o "$out" --overwrite
+    $py "$root/scripts/plot_slope.py" "$out" --title "Sainte-Monique, case 2"
+    cat "$out/landslide_summary.txt" ;;
+  shear_bands)
+    out=$root/results/shear_bands
+    "$root/build/bin/periporo" run "$root/examples/shear_bands/shear_bands.xml" -o "$out" --overwrite
+    $py "$root/scripts/plot_histories.py" "$out"
+    $py "$root/scripts/plot_fields.py" "$out" equivalent_plastic_shear_strain displacement_magnitude ;;
+  *)
+    echo "unknown example '$example': tutorial, sainte_monique or shear_bands" >&2
+    exit 2 ;;
+esac
+echo "results in $out: open the .pvd file in ParaView; plots: $out/*.png"

@@ -4,17 +4,25 @@
 #include "periporo/base/registry.hpp"
 #include "periporo/plugin/plugin_loader.hpp"
 #include "periporo/simulation/simulation.hpp"
+#include "placeholders.hpp"
 #include "problem.hpp"
 
 namespace periporo::verification {
 
 std::string substitute(std::string text, const std::map<std::string, std::string>& values) {
-  for (const auto& [key, value] : values) {
-    const std::string token = "{" + key + "}";
-    for (auto at = text.find(token); at != std::string::npos; at = text.find(token))
-      text.replace(at, token.size(), value);
+  return testing::substitute(std::move(text), values);
+}
+
+double pulse_centroid(const Model& m, double x0) {
+  double sum = 0, moment = 0;
+  for (Size i = 0; i < m.point_count(); ++i) {
+    const double X = m.reference_position[2 * i];
+    if (X <= x0) continue;
+    const double w = m.velocity[2 * i] * m.velocity[2 * i];
+    sum += w;
+    moment += w * X;
   }
-  return text;
+  return moment / sum;
 }
 
 std::string number(double v) {

@@ -67,6 +67,8 @@ Outcome wave_speed(const Case& c);
 // Replaces each {key} of `text` by its value.
 std::string substitute(std::string text, const std::map<std::string, std::string>& values);
 std::string number(double v);
+// Centroid (weighted by v_x^2) of a right-moving pulse: the points with X > x0.
+double pulse_centroid(const Model& m, double x0);
 // Builds a scene from XML text; plugins load from the build tree. The registry and the
 // loaded plugins live for the whole process.
 Scene build_scene(const std::string& xml, const std::string& name);

@@ -17,7 +17,8 @@ constexpr double E = 1e7, rho = 1000;
 // A unit block, `cells` points across, between a fixed base layer and a top platen
 // layer (two horizons each) when `platens`; otherwise free.
 std::string block_xml(const Case& c, int cells, bool plastic, bool platens, const std::string& time_step,
-                      const std::string& boundaries, double max_speed) {
+                      const std::string& boundaries, double max_speed,
+                      const std::string& integrator = "end_time=\"1\"") {
   const double dx = 1.0 / cells, layer = platens ? layer_thickness(c, dx) : 0;
   const std::string material =
       plastic ? "<material name=\"m\" type=\"drucker_prager\" density=\"1000\" youngs_modulus=\"1e7\" poisson_ratio=\"" +
@@ -33,13 +34,13 @@ std::string block_xml(const Case& c, int cells, bool plastic, bool platens, cons
       {"regions", platens ? "  <regions>\n    <region name=\"base\"><box lower=\"-1 {lo_out}\" upper=\"2 0\"/></region>\n"
                             "    <region name=\"platen\"><box lower=\"-1 1\" upper=\"2 {hi_out}\"/></region>\n  </regions>\n"
                           : ""},
-      {"dt", time_step}, {"vmax", number(max_speed)}};
+      {"dt", time_step}, {"vmax", number(max_speed)}, {"integrator", integrator}};
   return substitute(substitute(R"(<periporo dimension="2" title="stability block">
   <plugins><plugin name="elastic"/><plugin name="drucker_prager"/></plugins>
 {discretization}  <materials>{material}</materials>
   <bodies><body material="m"><box lower="0 {lo}" upper="1 {hi}"/></body></bodies>
 {regions}  <boundary_conditions>{boundaries}</boundary_conditions>
-  <integrator type="explicit_newmark" time_step="{dt}" end_time="1" max_speed="{vmax}"/>
+  <integrator type="explicit_newmark" time_step="{dt}" {integrator} max_speed="{vmax}"/>
 </periporo>
 )", values), values);
 }
@@ -226,10 +227,8 @@ LargeStrain large_uniaxial_strain(double lambda, double poisson, int cells) {
       "<boundary type=\"prescribed_displacement\" region=\"base\" component=\"y\" value=\"0\"/>"
       "<boundary type=\"prescribed_displacement\" region=\"platen\" component=\"y\" value=\"" +
       number(travel) + "\" time_function=\"smooth_ramp\" ramp_time=\"2\"/>";
-  std::string xml = block_xml(c, cells, false, true, "auto", boundaries, 1e3);
-  xml = substitute(xml, {});
-  const auto at = xml.find("end_time=\"1\"");
-  xml.replace(at, 12, "end_time=\"2.5\" damping=\"mass\" damping_coefficient=\"20\"");
+  const std::string xml = block_xml(c, cells, false, true, "auto", boundaries, 1e3,
+                                    "end_time=\"2.5\" damping=\"mass\" damping_coefficient=\"20\"");
   LargeStrain out;
   Scene scene = build_scene(xml, "large_strain.xml");
   Simulation& sim = *scene.simulation;

@@ -10,19 +10,6 @@
 
 namespace periporo::verification {
 
-namespace {
-double pulse_centroid(const Model& m, double x0) {
-  double sum = 0, moment = 0;
-  for (Size i = 0; i < m.point_count(); ++i) {
-    const double X = m.reference_position[2 * i];
-    if (X <= x0) continue;
-    const double w = m.velocity[2 * i] * m.velocity[2 * i];
-    sum += w;
-    moment += w * X;
-  }
-  return moment / sum;
-}
-}  // namespace
 
 Outcome wave_speed(const Case& c) {
   const double K = 1e6, G = 6e5, rho = 1000, s = 1.0, x0 = 10;

@@ -31,7 +31,7 @@ inline std::string number(double v) {
 }
 
 inline RunResult run_example(double spacing, double stabilization, double end_time, bool analyse_result = true,
-                             double yielding_factor = 1) {
+                             double yielding_factor = 1, const std::string& modulus = "elastic") {
   Registry registry = Registry::with_builtins();
   PluginLoader plugins({PERIPORO_TEST_PLUGIN_DIR});
   const double layer = 2 * 3.015 * spacing;
@@ -39,6 +39,7 @@ inline RunResult run_example(double spacing, double stabilization, double end_ti
   options.overrides = {"discretization.spacing=" + number(spacing),
                        "stabilization.coefficient=" + number(stabilization),
                        "stabilization.yielding_factor=" + number(yielding_factor),
+                       "stabilization.modulus=" + modulus,
                        "integrator.end_time=" + number(end_time),
                        "bodies/body[specimen]/box.lower=0 " + number(-layer),
                        "bodies/body[specimen]/box.upper=1 " + number(2 + layer),

@@ -113,10 +113,18 @@ std::vector<Horst> find_horsts(const SurfaceProfile& p, double x_from, double x_
   return horsts;
 }
 
-std::vector<Collapse> find_collapses(const std::vector<double>& time, const std::vector<double>& kinetic,
-                                     double fraction, double separation) {
+std::vector<Collapse> find_collapses(const std::vector<double>& time, const std::vector<double>& raw,
+                                     double fraction, double separation, double window) {
   std::vector<Collapse> peaks;
-  if (kinetic.empty()) return peaks;
+  if (raw.empty()) return peaks;
+  std::vector<double> kinetic(raw.size());
+  for (Size k = 0, lo = 0, hi = 0; k < raw.size(); ++k) {  // centred moving average
+    while (time[lo] < time[k] - 0.5 * window) ++lo;
+    while (hi + 1 < raw.size() && time[hi + 1] <= time[k] + 0.5 * window) ++hi;
+    double sum = 0;
+    for (Size q = lo; q <= hi; ++q) sum += raw[q];
+    kinetic[k] = sum / static_cast<double>(hi - lo + 1);
+  }
   const double largest = *std::max_element(kinetic.begin(), kinetic.end());
   if (!(largest > 0)) return peaks;
   double valley = std::numeric_limits<double>::infinity();  // lowest value since the last peak

@@ -52,9 +52,12 @@ std::vector<Horst> find_horsts(const SurfaceProfile& p, double x_from, double x_
 struct Collapse {
   double time = 0, kinetic_energy = 0;
 };
-// Peaks of a kinetic-energy history: local maxima above `fraction` of the largest value
-// that fall by at least half between one another and are `separation` apart in time.
+// Peaks of a kinetic-energy history, smoothed by a centred moving average over `window`
+// seconds (an undamped layer rings: its kinetic energy swings with the elastic modes):
+// local maxima above `fraction` of the largest smoothed value that fall by at least half
+// between one another and are `separation` apart in time. The reported energy is the
+// smoothed one.
 std::vector<Collapse> find_collapses(const std::vector<double>& time, const std::vector<double>& kinetic,
-                                     double fraction, double separation);
+                                     double fraction, double separation, double window = 0);
 
 }  // namespace periporo

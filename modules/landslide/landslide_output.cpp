@@ -29,7 +29,8 @@ class LandslideOutput final : public Output {
         threshold_(p.real("displacement_threshold")),
         prominence_(p.has("horst_prominence") ? p.real("horst_prominence") : 0),
         fraction_(p.real("collapse_fraction")),
-        separation_(p.real("collapse_separation")) {}
+        separation_(p.real("collapse_separation")),
+        window_(p.real("collapse_window")) {}
   static ParameterSchema schema() {
     ParameterSchema s;
     s.real_list("profiles_at", "s", "Times of the ground-surface profiles (the first sample at or after each).")
@@ -45,7 +46,11 @@ class LandslideOutput final : public Output {
     s.real("collapse_fraction", "", "A collapse is a kinetic-energy peak above this fraction of the largest (an undamped layer rings: lower values count the ringing).")
         .positive()
         .at_most(1)
-        .default_value("0.5");
+        .default_value("0.2");
+    s.real("collapse_window", "s", "Width of the moving average applied to the kinetic energy before the peaks "
+                                   "are sought (removes the elastic ringing; 0: none).")
+        .non_negative()
+        .default_value("1");
     s.real("collapse_separation", "s", "Peaks closer in time than this (or without a fall to half between them) "
                                        "count as one collapse.")
         .non_negative()
@@ -140,9 +145,11 @@ class LandslideOutput final : public Output {
     out << "retrogression (crest to the farthest point displaced > " << threshold_ << " m so far): " << last_retrogression_
         << " m\n";
     out << "run-out (advance of the front): " << last_run_out_ << " m\n";
-    const auto collapses = find_collapses(times_, kinetic_, fraction_, separation_);
-    out << "collapses (kinetic-energy peaks above " << fraction_ << " of the largest): " << collapses.size() << "\n";
-    for (const auto& c : collapses) out << "  t = " << c.time << " s, kinetic energy " << c.kinetic_energy << " J/m\n";
+    const auto collapses = find_collapses(times_, kinetic_, fraction_, separation_, window_);
+    out << "collapses (peaks of the kinetic energy averaged over " << window_ << " s, above " << fraction_
+        << " of the largest): " << collapses.size() << "\n";
+    for (const auto& c : collapses)
+      out << "  t = " << c.time << " s, kinetic energy (averaged) " << c.kinetic_energy << " J/m\n";
     out << "horsts on the last profile (prominence >= " << prominence_ << " m): " << last_horsts_.size() << "\n";
     for (const auto& h : last_horsts_)
       out << "  x = " << h.x << " m, apex " << h.apex_deg << " deg (flanks " << h.left_flank_deg << ", "
@@ -179,7 +186,7 @@ class LandslideOutput final : public Output {
   }
 
   std::vector<double> profile_times_;
-  double threshold_, prominence_, fraction_, separation_;
+  double threshold_, prominence_, fraction_, separation_, window_;
   SlopeReference reference_;
   std::filesystem::path directory_;
   CsvFile history_, profiles_, horsts_;

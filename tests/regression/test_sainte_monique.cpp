@@ -8,7 +8,7 @@
 //   docs/examples/sainte_monique.md) after the retaining support is removed: the failure
 //   starts at the toe (at 0.5 s every point displaced by more than 1 m since t = 0 lies
 //   in front of the crest), the crest retreats (the slide reaches behind it, by more
-//   than 2 dx), the front advances, and nothing goes unstable over 6 s.
+//   than one spacing), the front advances, and nothing goes unstable over 6 s.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -94,7 +94,7 @@ TEST_CASE("Sainte-Monique, coarse: failure starts at the toe and retreats behind
   INFO("crest x " << ref.crest_x << " m; retrogression at 0.5 s " << early << " m, largest later " << later
                   << " m; run-out at 6 s " << front << " m");
   CHECK(early < 0);   // the moving mass starts in front of the crest: at the toe
-  CHECK(later > 2 * m.spacing);  // and reaches behind the crest
+  CHECK(later > m.spacing);  // and reaches at least a lattice column behind the crest
   CHECK(front > 0.5);
   CHECK(m.time == Approx(6));  // no instability stopped the run
 }

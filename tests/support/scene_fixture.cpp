@@ -1,19 +1,10 @@
 #include "scene_fixture.hpp"
 
+#include "placeholders.hpp"
+
 #include "periporo/simulation/model.hpp"
 
 namespace periporo::testing {
-
-namespace {
-std::string substitute(std::string text, const std::map<std::string, std::string>& values) {
-  for (const auto& [key, value] : values) {
-    const std::string token = "{" + key + "}";
-    for (auto at = text.find(token); at != std::string::npos; at = text.find(token))
-      text.replace(at, token.size(), value);
-  }
-  return text;
-}
-}  // namespace
 
 std::string block_scene(int dimension, const std::map<std::string, std::string>& values,
                         const std::string& extra) {

@@ -9,24 +9,12 @@
 
 #include "periporo/interfaces/integrator.hpp"
 #include "periporo/simulation/model.hpp"
+#include "problem.hpp"
 #include "scene_fixture.hpp"
 
 using namespace periporo;
 
-namespace {
-// Centroid (weighted by v_x^2) of the right-moving pulse: points with x > x0.
-double pulse_centroid(const Model& m, double x0) {
-  double sum = 0, moment = 0;
-  for (Size i = 0; i < m.point_count(); ++i) {
-    const double X = m.reference_position[2 * i];
-    if (X <= x0) continue;
-    const double w = m.velocity[2 * i] * m.velocity[2 * i];
-    sum += w;
-    moment += w * X;
-  }
-  return moment / sum;
-}
-}  // namespace
+using verification::pulse_centroid;
 
 TEST_CASE("a pulse in a laterally constrained strip travels at the P-wave speed") {
   const double K = 1e6, G = 6e5, rho = 1000;

@@ -44,6 +44,7 @@ double TimeFunction::second_derivative(double t) const {
 double TimeFunction::integral(double t) const {
   const double T = ramp_time_;
   const double s = t / T;
+  if (s < 0 && (kind_ == Kind::ramp || kind_ == Kind::smooth_ramp)) return 0.0;
   switch (kind_) {
     case Kind::constant: return t;
     case Kind::linear: return 0.5 * t * t;

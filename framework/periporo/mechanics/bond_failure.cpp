@@ -14,29 +14,27 @@ namespace {
 Size break_by_stretch(Model& m) {
   const double limit = m.bond_failure.critical_stretch;
   const int D = m.dimension;
-  std::vector<Size> broken_per_point(m.point_count(), 0);
-  parallel_for_chunks(m.point_count(), [&](Size begin, Size end) {
-    for (Size i = begin; i < end; ++i) {
-      for (Size b = m.bonds.offset[i]; b < m.bonds.offset[i + 1]; ++b) {
-        if (m.bonds.weight[b] == 0.0) continue;
-        const Size j = static_cast<Size>(m.bonds.neighbor[b]);
-        double xi2 = 0, y2 = 0;
-        for (int d = 0; d < D; ++d) {
-          const double xi = m.reference_position[D * j + d] - m.reference_position[D * i + d];
-          const double y = m.position[D * j + d] - m.position[D * i + d];
-          xi2 += xi * xi;
-          y2 += y * y;
-        }
-        if (std::sqrt(y2 / xi2) - 1.0 > limit) {
-          m.bonds.weight[b] = 0.0;
-          ++broken_per_point[i];
-        }
+  // Each point breaks only its own bond directions; the count is summed in a fixed order.
+  const double broken = deterministic_sum(m.point_count(), [&](Size i) {
+    double count = 0;
+    for (Size b = m.bonds.offset[i]; b < m.bonds.offset[i + 1]; ++b) {
+      if (m.bonds.weight[b] == 0.0) continue;
+      const Size j = static_cast<Size>(m.bonds.neighbor[b]);
+      double xi2 = 0, y2 = 0;
+      for (int d = 0; d < D; ++d) {
+        const double xi = m.reference_position[D * j + d] - m.reference_position[D * i + d];
+        const double y = m.position[D * j + d] - m.position[D * i + d];
+        xi2 += xi * xi;
+        y2 += y * y;
+      }
+      if (std::sqrt(y2 / xi2) - 1.0 > limit) {
+        m.bonds.weight[b] = 0.0;
+        count += 1;
       }
     }
+    return count;
   });
-  Size broken = 0;
-  for (Size n : broken_per_point) broken += n;
-  return broken;
+  return static_cast<Size>(broken);
 }
 
 // Breaks every bond of point i in both directions; returns how many directions broke.

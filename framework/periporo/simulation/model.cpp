@@ -139,7 +139,8 @@ void Model::update_stabilization_moduli() {
   const double reduction = 1.0 - stabilization.yielding_factor;
   for (auto& mat : materials) {
     parallel_for_chunks(mat.points.size(), [&](Size begin, Size end) {
-      std::vector<double> indicator(end - begin, 0.0);
+      thread_local std::vector<double> indicator;  // scratch: allocated once per thread
+      indicator.assign(end - begin, 0.0);
       StressUpdate batch = batch_of(*this, mat, begin, end, 0.0);
       mat.model->yielding_indicator(batch, indicator.data());
       for (Size k = begin; k < end; ++k) {
