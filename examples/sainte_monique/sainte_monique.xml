@@ -12,10 +12,12 @@
 
   Our choices for what the paper leaves open (docs/examples/sainte_monique.md says why);
   every length is a parameter below (override with e.g. set parameters.dx=1.5):
-  - geometry: the base (rigid, frictional) at the toe level y = 0, so the 17 m layer is
-    the whole soil; a plateau of 335 m behind the crest (10 834 points at dx = 0.75,
-    the paper's 10 800); the eroded toe is the lowest 3 m of the slope cut back to a
-    vertical face (a triangle of soil removed by the brook);
+  - geometry: by default the base (rigid, frictional) at the toe level y = 0, so the
+    17 m layer is the whole soil; a plateau of 335 m behind the crest (10 834 points at
+    dx = 0.75, the paper's 10 800); the eroded toe is the lowest 3 m of the slope cut
+    back to a vertical face (a triangle of soil removed by the brook). below_toe > 0
+    puts a layer of that thickness under the whole slope and a flat ground of length
+    `front` in front of the toe (the docs page compares below_toe = 0 and 5 m);
   - the lattice fills the polygon with points at cell centres, so the plateau's top is
     the top of the highest row of cells, top = 17.25 m at dx = 0.75 (16.5 m at 1.5);
     the initial stress takes its depth from there;
@@ -46,10 +48,12 @@
     (add <bond_failure critical_stretch=".."/> and a short_range_contact boundary).
 -->
 <periporo dimension="2" title="paper example 2: Sainte-Monique retrogressive slope failure">
-  <parameters dx="0.75" H="17" angle="24" plateau="335" erosion="3"
+  <parameters dx="0.75" H="17" angle="24" plateau="335" erosion="3" below_toe="0" front="60"
               c0="35e3" stabilization="0.5" equilibration="10"
               crest="plateau" face_foot="plateau + (H - erosion) / tan(angle*deg)"
-              top="ceil(H / dx - 0.5) * dx"/>
+              front_end="face_foot + front"
+              top="ceil((below_toe + H) / dx - 0.5) * dx"
+              ground="ceil(below_toe / dx - 0.5) * dx"/>
   <plugins><plugin name="drucker_prager"/></plugins>
 
   <discretization spacing="${dx}" horizon_ratio="3.015" partial_volume="linear"/>
@@ -65,18 +69,21 @@
 
   <bodies>
     <body name="slope" material="clay">
-      <polygon points="0 0  ${face_foot} 0  ${face_foot} ${erosion}  ${crest} ${H}  0 ${H}"/>
+      <polygon points="0 0  ${front_end} 0  ${front_end} ${below_toe}  ${face_foot} ${below_toe}
+                       ${face_foot} ${below_toe + erosion}  ${crest} ${below_toe + H}  0 ${below_toe + H}"/>
     </body>
   </bodies>
 
   <regions>
-    <region name="left_side"><box lower="-1 -1" upper="${dx} ${H + 1}"/></region>
+    <region name="left_side"><box lower="-1 -1" upper="${dx} ${below_toe + H + 1}"/></region>
     <region name="slope_face">
-      <strip points="${crest} ${H}  ${face_foot} ${erosion}  ${face_foot} 0" width="${2.02 * dx}"/>
+      <strip points="${crest} ${below_toe + H}  ${face_foot} ${below_toe + erosion}  ${face_foot} ${below_toe}"
+             width="${2.02 * dx}"/>
     </region>
   </regions>
 
-  <initial_stress type="geostatic" surface="0 ${top}  ${crest} ${top}  ${face_foot} ${erosion}"
+  <initial_stress type="geostatic"
+                  surface="0 ${top}  ${crest} ${top}  ${face_foot} ${below_toe + erosion}  ${face_foot + 0.01} ${ground}"
                   K0="0.5" water_density="1000" gravity="9.81"/>
 
   <stages>
@@ -104,6 +111,6 @@
     <output type="point_table" at="0 5 11 17 25 38" fields="displacement equivalent_plastic_shear_strain"/>
     <output type="energy_history" every="0.05"/>
     <output type="region_history" region="slope_face" every="0.05"/>
-    <output type="landslide" every="0.05" profiles_at="0 5 11 17 25 38"/>
+    <output type="landslide" every="0.05" profiles_at="0 5 11 17 25 38" toe="${face_foot}"/>
   </outputs>
 </periporo>

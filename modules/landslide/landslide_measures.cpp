@@ -28,20 +28,23 @@ SurfaceProfile surface_profile(const Model& m, double x0, double x1, double bin)
   return p;
 }
 
-SlopeReference slope_reference(const Model& m) {
+SlopeReference slope_reference(const Model& m, double toe) {
   SlopeReference r;
   r.spacing = m.spacing;
-  double x_min = 1e300;
+  r.toe = toe;
+  double x_min = 1e300, x_max = -1e300;
   r.front_x = -1e300;
   for (Size i = 0; i < m.point_count(); ++i) {
+    const double X = m.reference_position[2 * i];
     r.plateau_height = std::max(r.plateau_height, m.reference_position[2 * i + 1] + 0.5 * m.spacing);
-    x_min = std::min(x_min, m.reference_position[2 * i]);
-    r.front_x = std::max(r.front_x, m.reference_position[2 * i] + 0.5 * m.spacing);
+    x_min = std::min(x_min, X);
+    x_max = std::max(x_max, X);
+    if (X <= toe) r.front_x = std::max(r.front_x, X + 0.5 * m.spacing);
   }
   // Columns of points: the crest is the right edge of the last full-height column.
   r.crest_x = x_min;
   std::vector<double> top;
-  const Size columns = static_cast<Size>(std::ceil((r.front_x - x_min) / m.spacing)) + 1;
+  const Size columns = static_cast<Size>(std::ceil((x_max - x_min) / m.spacing)) + 2;
   top.assign(columns, -1e300);
   for (Size i = 0; i < m.point_count(); ++i) {
     const Size k = static_cast<Size>(std::floor((m.reference_position[2 * i] - x_min) / m.spacing + 0.5));
@@ -65,7 +68,8 @@ double retrogression(const Model& m, const SlopeReference& ref, double threshold
 
 double run_out(const Model& m, const SlopeReference& ref) {
   double front = -1e300;
-  for (Size i = 0; i < m.point_count(); ++i) front = std::max(front, m.position[2 * i] + 0.5 * m.spacing);
+  for (Size i = 0; i < m.point_count(); ++i)
+    if (m.reference_position[2 * i] <= ref.toe) front = std::max(front, m.position[2 * i] + 0.5 * m.spacing);
   return front - ref.front_x;
 }
 

@@ -24,11 +24,12 @@ SurfaceProfile surface_profile(const Model& m, double x0, double x1, double bin)
 
 // The initial slope, read from the reference configuration: the plateau height, the
 // crest (the last x where the surface is within dx/2 of the plateau height, scanning
-// from the left) and the front (the largest x of the soil).
+// from the left) and the front: the largest x (cell edge) of the points with X <= toe
+// (toe: the slope's foot when a flat ground lies in front of it; default: all points).
 struct SlopeReference {
-  double plateau_height = 0, crest_x = 0, front_x = 0, spacing = 0;
+  double plateau_height = 0, crest_x = 0, front_x = 0, spacing = 0, toe = 1e300;
 };
-SlopeReference slope_reference(const Model& m);
+SlopeReference slope_reference(const Model& m, double toe = 1e300);
 
 // Initial crest x minus the smallest reference x of the points displaced by more than
 // `threshold` since `start` (the displacement at the start of the main run, D per
@@ -36,7 +37,7 @@ SlopeReference slope_reference(const Model& m);
 // the crest. NaN if no point has moved that much.
 double retrogression(const Model& m, const SlopeReference& ref, double threshold,
                      const std::vector<double>& start = {});
-// Advance of the soil's front beyond its initial position.
+// Advance of the front (the points with X <= ref.toe) beyond its initial position.
 double run_out(const Model& m, const SlopeReference& ref);
 
 struct Horst {

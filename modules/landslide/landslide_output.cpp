@@ -26,6 +26,7 @@ class LandslideOutput final : public Output {
  public:
   explicit LandslideOutput(const Parameters& p)
       : profile_times_(p.has("profiles_at") ? p.real_list("profiles_at") : std::vector<double>{}),
+        toe_(p.has("toe") ? p.real("toe") : 1e300),
         threshold_(p.real("displacement_threshold")),
         prominence_(p.has("horst_prominence") ? p.real("horst_prominence") : 0),
         fraction_(p.real("collapse_fraction")),
@@ -34,6 +35,9 @@ class LandslideOutput final : public Output {
   static ParameterSchema schema() {
     ParameterSchema s;
     s.real_list("profiles_at", "s", "Times of the ground-surface profiles (the first sample at or after each).")
+        .optional();
+    s.real("toe", "m", "x of the slope's foot when a flat ground lies in front of it: the run-out follows the "
+                       "points with X <= toe (default: the whole soil's front).")
         .optional();
     s.real("displacement_threshold", "m", "A point displaced more than this belongs to the slide (retrogression: "
                                           "initial crest to the farthest such point).")
@@ -65,7 +69,7 @@ class LandslideOutput final : public Output {
   void bind(const SetupContext& context) override {
     const Model& m = context.model();
     if (m.dimension != 2) throw InputError("the landslide output is for 2D scenes (x horizontal, y up)");
-    reference_ = slope_reference(m);
+    reference_ = slope_reference(m, toe_);
     if (prominence_ == 0) prominence_ = 2 * m.spacing;
   }
 
@@ -186,6 +190,7 @@ class LandslideOutput final : public Output {
   }
 
   std::vector<double> profile_times_;
+  double toe_;
   double threshold_, prominence_, fraction_, separation_, window_;
   SlopeReference reference_;
   std::filesystem::path directory_;
