@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <string>
 
 #include "periporo/simulation/simulation.hpp"
 
@@ -18,6 +19,7 @@ class ProgressLine {
   bool enabled_;
   bool drawn_ = false;
   std::chrono::steady_clock::time_point start_, last_;
+  std::string stage_;
 };
 
 }  // namespace periporo::app

@@ -52,6 +52,17 @@ std::string describe(const Scene& scene) {
                 m.spacing, m.horizon, s.time_step, s.time_step_origin.c_str(), s.total_steps(),
                 s.end_time);
   text += line;
+  for (const auto& stage : s.stages) {
+    std::snprintf(line, sizeof line, "stage      %s: %g s before t = 0, time step %g s [%s]%s\n", stage.name.c_str(),
+                  stage.duration, stage.time_step, stage.time_step_origin.c_str(),
+                  stage.re_reference ? ", then re-referenced" : "");
+    text += line;
+  }
+  for (const auto& e : s.events) {
+    std::snprintf(line, sizeof line, "event      t = %g s: remove boundary conditions '%s'\n", e.time,
+                  e.remove_boundary.c_str());
+    text += line;
+  }
   return text;
 }
 
@@ -182,10 +193,24 @@ int run_command(const RunOptions& options) {
   const char* stop_after = std::getenv("PERIPORO_TEST_STOP_AFTER_STEPS");
   const long stop_step = stop_after ? std::atol(stop_after) : -1;
   int stopped = 0;
+  std::size_t reported = 0;  // stage reports printed so far
+  auto main_start = start;   // the main run's first step (after any stage)
+  bool in_stages = !sim.stages.empty() && !restarting;
   try {
     stopped = sim.run(dir, [&](const Progress& p) {
+      if (in_stages && p.stage.empty()) {
+        in_stages = false;
+        main_start = std::chrono::steady_clock::now();
+      }
+      for (; reported < sim.stage_reports.size(); ++reported) {
+        const StageReport& r = sim.stage_reports[reported];
+        progress.finish();
+        if (!options.quiet)
+          std::cout << "stage      " << r.name << " done: " << r.steps << " steps, kinetic energy " << r.kinetic_energy
+                    << " J, out-of-balance " << r.out_of_balance << (r.moved > 0 ? ", re-referenced" : "") << "\n";
+      }
       progress.update(p);
-      if (p.step == stop_step) std::raise(SIGTERM);
+      if (p.stage.empty() && p.step == stop_step) std::raise(SIGTERM);
     }, control);
   } catch (const RunError& e) {
     progress.finish();
@@ -203,11 +228,14 @@ int run_command(const RunOptions& options) {
               << " written; continue with --restart\n";
     return 128 + stopped;
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto now = std::chrono::steady_clock::now();
+  const double seconds = std::chrono::duration<double>(now - main_start).count();
+  const double staged = std::chrono::duration<double>(main_start - start).count();
   const double bond_steps = double(sim.model.bonds.bond_count()) * double(std::max(1L, sim.total_steps()));
   char line[256];
-  std::snprintf(line, sizeof line, "done       %ld steps in %.3f s (%.1f ns per bond per step)\n",
-                sim.total_steps(), seconds, 1e9 * seconds / bond_steps);
+  std::snprintf(line, sizeof line, "done       %ld steps in %.3f s (%.1f ns per bond per step)%s\n", sim.total_steps(),
+                seconds, 1e9 * seconds / bond_steps,
+                staged > 0 ? (", after " + std::to_string(staged).substr(0, 6) + " s of stages").c_str() : "");
   if (!options.quiet) std::cout << line;
   std::ofstream(dir / "run_info.txt", std::ios::app) << line;
   return 0;
