@@ -14,10 +14,12 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # The example-1 regression (10 000 steps of plastic flow) takes 4-6 minutes under the
 # sanitizers and runs no code that the smaller plasticity, pressure and footing tests do
-# not; it is left to the plain test run to keep CI near 20 minutes. PERIPORO_SANITIZE_ALL=1
-# runs it too.
+# not; the two Sainte-Monique regressions (11 000 points, thousands of steps) take more
+# than 5 minutes each, and their code (stages, events, contact, the split stabilisation,
+# the landslide output and measures) has its own small tests. They are left to the plain
+# test run to keep CI near 20 minutes. PERIPORO_SANITIZE_ALL=1 runs them too.
 if [ "${PERIPORO_SANITIZE_ALL:-0}" = 1 ]; then
   ctest --output-on-failure -j "$(nproc)" "$@"
 else
-  ctest --output-on-failure -j "$(nproc)" -E "example 1: peak near" "$@"
+  ctest --output-on-failure -j "$(nproc)" -E "example 1: peak near|Sainte-Monique" "$@"
 fi

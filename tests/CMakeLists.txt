@@ -41,7 +41,8 @@ periporo_test_suite(unit
   unit/test_geometry.cpp
   unit/test_surface_loads.cpp
   unit/test_hencky.cpp
-  unit/test_scene_parameters.cpp)
+  unit/test_scene_parameters.cpp
+  unit/test_landslide_measures.cpp)
 periporo_test_suite(verification
   verification/test_affine_patch.cpp
   verification/test_quadratic_patch.cpp

@@ -74,12 +74,13 @@ double run_out(const Model& m, const SlopeReference& ref) {
 }
 
 namespace {
-// Inclination (deg) of the least-squares line through the bins from `apex` stepping by
-// `step` while the profile stays above floor.
+// Inclination (deg) of the least-squares line through the bins next to `apex`, stepping
+// by `step` while the profile stays above floor. The apex bin itself is left out: the
+// true apex lies anywhere within it, so it may belong to the other flank.
 double flank_inclination(const SurfaceProfile& p, Size apex, int step, double floor) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int n = 0;
-  for (long k = static_cast<long>(apex); k >= 0 && k < static_cast<long>(p.height.size()); k += step) {
+  for (long k = static_cast<long>(apex) + step; k >= 0 && k < static_cast<long>(p.height.size()); k += step) {
     const double h = p.height[static_cast<Size>(k)];
     if (std::isnan(h) || (h < floor && n >= 2)) break;
     const double x = p.x(static_cast<Size>(k));

@@ -47,7 +47,7 @@ struct Horst {
 };
 // Local maxima of the profile between x_from and x_to that stand at least `prominence`
 // above the lowest point on each side before a higher one; each flank's inclination is
-// the least-squares slope of the bins from the apex down to `prominence` below it.
+// the least-squares slope of the bins beside the apex down to `prominence` below it.
 std::vector<Horst> find_horsts(const SurfaceProfile& p, double x_from, double x_to, double prominence);
 
 struct Collapse {

@@ -72,20 +72,35 @@ TEST_CASE("events: unknown names and times outside the run are refused") {
 
 TEST_CASE("a restart after an event continues as the uninterrupted run") {
   testing::Environment env;
-  const std::string xml = held_block("0.02", "<checkpoint at=\"0.06\"/>\n");
+  // The landslide output too: it continues its files and its kinetic-energy history.
+  const std::string xml = held_block("0.02", "<checkpoint at=\"0.06\"/>\n<outputs><output type=\"landslide\" every=\"0.01\" "
+                                             "profiles_at=\"0 0.05 0.1\"/></outputs>\n");
   Scene first = env.build(xml);
   const TemporaryDirectory scratch("periporo_events_restart");
   first.simulation->run(scratch.path());
+  const auto lines = [](const std::filesystem::path& f) {
+    std::ifstream in(f);
+    std::vector<std::string> all;
+    for (std::string l; std::getline(in, l);) all.push_back(l);
+    return all;
+  };
+  const auto history = lines(scratch.path() / "landslide.csv");
+  const auto summary = lines(scratch.path() / "landslide_summary.txt");
+  CHECK(history.size() == 12);  // header + t = 0, 0.01, ..., 0.1
+  // Resume in the same folder from the checkpoint at 0.06 s, as `periporo run --restart` does.
   Scene second = env.build(xml);
   restore_checkpoint(*second.simulation, scratch.path() / "checkpoint.h5");
   CHECK(second.simulation->model.time == Approx(0.06).margin(1e-12));
-  const TemporaryDirectory again("periporo_events_restart_2");
   RunControl control;
   control.resume = true;
-  second.simulation->run(again.path(), {}, control);
+  second.simulation->run(scratch.path(), {}, control);
   CHECK(second.simulation->model.boundaries.size() == 1);
   CHECK(second.simulation->model.velocity == first.simulation->model.velocity);
   CHECK(second.simulation->model.displacement == first.simulation->model.displacement);
+  CHECK(lines(scratch.path() / "landslide.csv") == history);
+  const auto resumed_summary = lines(scratch.path() / "landslide_summary.txt");
+  REQUIRE(resumed_summary.size() == summary.size());
+  for (std::size_t k = 0; k + 1 < summary.size(); ++k) CHECK(resumed_summary[k] == summary[k]);  // not the wall time
 }
 
 namespace {

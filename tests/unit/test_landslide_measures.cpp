@@ -1,0 +1,72 @@
+// Landslide measures (modules/landslide/landslide_measures.hpp) on synthetic data with
+// known answers: the flank inclinations and apex angle of a triangular horst, the peaks
+// of a kinetic-energy history with ringing on top, and the crest and front of a lattice
+// slope.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "modules/landslide/landslide_measures.hpp"
+#include "periporo/simulation/model.hpp"
+#include "scene_fixture.hpp"
+
+using namespace periporo;
+
+TEST_CASE("landslide measures: a triangular horst has the apex angle of its flanks") {
+  // Flanks rising at 60 deg and falling at 45 deg from an apex at x = 20, base height 2.
+  SurfaceProfile p;
+  p.x0 = 0;
+  p.bin = 0.25;
+  for (int k = 0; k < 160; ++k) {
+    const double x = p.x(static_cast<Size>(k));
+    const double up = 2 + std::tan(60 * M_PI / 180) * (x - 15), down = 2 + 5 * std::tan(60 * M_PI / 180) - (x - 20);
+    p.height.push_back(std::max(2.0, x <= 20 ? up : down));
+  }
+  const auto horsts = find_horsts(p, 0, 40, 2.0);
+  REQUIRE(horsts.size() == 1);
+  CHECK(horsts[0].x == Approx(20).margin(0.25));
+  CHECK(horsts[0].left_flank_deg == Approx(60).margin(0.5));
+  CHECK(horsts[0].right_flank_deg == Approx(45).margin(0.5));
+  CHECK(horsts[0].apex_deg == Approx(75).margin(1));
+  // A bump lower than the prominence is no horst.
+  CHECK(find_horsts(p, 0, 40, 20.0).empty());
+}
+
+TEST_CASE("landslide measures: collapses are the peaks of the averaged kinetic energy") {
+  std::vector<double> t, e;
+  for (int k = 0; k <= 4000; ++k) {
+    const double s = 0.01 * k;  // 40 s
+    const double bumps = 100 * std::exp(-0.5 * std::pow((s - 5) / 1.0, 2)) + 60 * std::exp(-0.5 * std::pow((s - 20) / 1.5, 2));
+    const double ringing = 30 * (1 + std::sin(2 * M_PI * 3 * s));  // 3 Hz, never below 0
+    t.push_back(s);
+    e.push_back(bumps + ringing);
+  }
+  const auto raw = find_collapses(t, e, 0.2, 0.5, 0);  // without averaging the ringing counts
+  const auto smooth = find_collapses(t, e, 0.2, 0.5, 1.0);
+  INFO("raw peaks " << raw.size() << ", averaged peaks " << smooth.size());
+  CHECK(raw.size() > 10);
+  REQUIRE(smooth.size() == 2);
+  CHECK(smooth[0].time == Approx(5).margin(0.1));
+  CHECK(smooth[1].time == Approx(20).margin(0.1));
+}
+
+TEST_CASE("landslide measures: crest, front, retrogression and run-out of a lattice slope") {
+  testing::Environment env;
+  std::string xml = testing::block_scene(2, {{"spacing", "0.5"}, {"upper", "1 1"}});
+  // A 10 m plateau at height 4, a 45 deg slope down to x = 14.
+  xml.replace(xml.find("<box lower=\"0 0\" upper=\"1 1\"/>"), 30, "<polygon points=\"0 0  14 0  10 4  0 4\"/>");
+  Scene scene = env.build(xml);
+  Model& m = scene.simulation->model;
+  const SlopeReference ref = slope_reference(m);
+  CHECK(ref.plateau_height == Approx(4.0));
+  CHECK(ref.crest_x == Approx(10.0).margin(0.5));
+  CHECK(ref.front_x == Approx(14.0).margin(0.5));
+  CHECK(std::isnan(retrogression(m, ref, 0.1)));
+  CHECK(run_out(m, ref) == Approx(0));
+  // Move every point with X > 8 by 1 m to the right: the slide reaches 2 m behind the crest.
+  for (Size i = 0; i < m.point_count(); ++i)
+    if (m.reference_position[2 * i] > 8) m.displacement[2 * i] = 1.0;
+  m.update_positions();
+  CHECK(retrogression(m, ref, 0.5) == Approx(ref.crest_x - 8.25).margin(1e-9));
+  CHECK(run_out(m, ref) == Approx(1.0));
+}
