@@ -17,11 +17,11 @@
 // not depend on the number of threads.
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "periporo/base/parallel.hpp"
 #include "periporo/base/registry.hpp"
 #include "periporo/interfaces/boundary_condition.hpp"
+#include "periporo/mechanics/stable_time_step.hpp"
 #include "periporo/simulation/model.hpp"
 #include "periporo/simulation/setup_context.hpp"
 
@@ -56,10 +56,7 @@ class ShortRangeContact final : public BoundaryCondition {
     // The stiffest material sets k (a conservative bound for the time step).
     double modulus = 0;
     for (const auto& mat : m.materials) modulus = std::max(modulus, mat.moduli.p_wave());
-    const double pi = std::numbers::pi;
-    const double c = dimension_ == 3 ? 10.0 * modulus / (pi * std::pow(m.horizon, 4))
-                                     : 8.0 * modulus / (pi * std::pow(m.horizon, 3));
-    stiffness_ = factor_ * c / m.horizon;
+    stiffness_ = factor_ * bond_micromodulus(dimension_, modulus, m.horizon) / m.horizon;
   }
   bool applies_force() const override { return true; }
 

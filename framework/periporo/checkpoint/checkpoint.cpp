@@ -9,7 +9,6 @@
 #include "periporo/base/error.hpp"
 #include "periporo/base/version.hpp"
 #include "periporo/mechanics/bond_failure.hpp"
-#include "periporo/mechanics/shape_tensor.hpp"
 #include "periporo/simulation/simulation.hpp"
 
 namespace periporo {

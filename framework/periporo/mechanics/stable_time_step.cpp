@@ -8,14 +8,18 @@
 
 namespace periporo {
 
+double bond_micromodulus(int dimension, double p_wave_modulus, double horizon) {
+  const double pi = std::numbers::pi;
+  return dimension == 3 ? 10.0 * p_wave_modulus / (pi * std::pow(horizon, 4))
+                        : 8.0 * p_wave_modulus / (pi * std::pow(horizon, 3));
+}
+
 double stable_time_step(const Model& m) {
   const int D = m.dimension;
-  const double pi = std::numbers::pi;
   double dt = std::numeric_limits<double>::infinity();
   for (Size i = 0; i < m.point_count(); ++i) {
     const double M = m.materials[static_cast<Size>(m.material_of[i])].moduli.p_wave();
-    const double c = D == 3 ? 10.0 * M / (pi * std::pow(m.horizon, 4))
-                            : 8.0 * M / (pi * std::pow(m.horizon, 3));
+    const double c = bond_micromodulus(D, M, m.horizon);
     double stiffness = 0;
     for (Size b = m.bonds.offset[i]; b < m.bonds.offset[i + 1]; ++b) {
       const Index j = m.bonds.neighbor[b];

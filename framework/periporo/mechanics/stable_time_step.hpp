@@ -13,4 +13,8 @@ class Model;
 // The smallest per-point bound (before any safety factor).
 double stable_time_step(const Model& model);
 
+// The bond micromodulus c matched to the P-wave modulus M (above); also the stiffness
+// scale of the short-range contact penalty.
+double bond_micromodulus(int dimension, double p_wave_modulus, double horizon);
+
 }  // namespace periporo

@@ -47,7 +47,7 @@ void expand_element(XmlDocument& doc, pugi::xml_node node, const std::map<std::s
 
 }  // namespace
 
-std::map<std::string, double> expand_scene_parameters(XmlDocument& doc) {
+void expand_scene_parameters(XmlDocument& doc) {
   std::map<std::string, double> names;
   const pugi::xml_node section = doc.root().child("parameters");
   if (section) {
@@ -66,7 +66,6 @@ std::map<std::string, double> expand_scene_parameters(XmlDocument& doc) {
     }
   }
   expand_element(doc, doc.root(), names);
-  return names;
 }
 
 }  // namespace periporo

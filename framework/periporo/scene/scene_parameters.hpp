@@ -5,7 +5,6 @@
 // Internal to scene/*.cpp.
 #pragma once
 
-#include <map>
 #include <string>
 
 #include "periporo/scene/xml_document.hpp"
@@ -13,8 +12,8 @@
 namespace periporo {
 
 // Evaluates <parameters> and replaces every ${...} in the other elements' attributes by
-// its value (17 significant digits). Returns the parameters by name. Throws InputError
-// naming the element, attribute and what is wrong.
-std::map<std::string, double> expand_scene_parameters(XmlDocument& doc);
+// its value (17 significant digits). Throws InputError naming the element, attribute and
+// what is wrong.
+void expand_scene_parameters(XmlDocument& doc);
 
 }  // namespace periporo

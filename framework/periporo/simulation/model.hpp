@@ -116,7 +116,7 @@ class Model {
   // Shape tensors, stabilisation moduli, F = 1 and the material states (after bonds).
   void prepare();
   // Sets the stabilisation and recomputes G_i (and r_i) from the current reference
-  // weighted volumes (a stage may use its own; detached points keep G = 0).
+  // weighted volumes (detached points keep G = 0): at set-up and after re-referencing.
   void set_stabilization(const Stabilization& s);
 
   // F from the current positions, the stress update, and the internal force density L.

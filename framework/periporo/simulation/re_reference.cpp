@@ -17,15 +17,10 @@ double re_reference(Model& m) {
   std::fill(m.displacement.begin(), m.displacement.end(), 0.0);
   std::fill(m.velocity.begin(), m.velocity.end(), 0.0);
   std::fill(m.acceleration.begin(), m.acceleration.end(), 0.0);
-  // K^-1 from the new X; G_i from the new weighted volumes, scaled as in prepare().
-  const std::vector<double> weighted_volume = compute_shape_tensors(m);
-  for (std::size_t i = 0; i < weighted_volume.size(); ++i)
-    if (m.elastic_stabilization_modulus[i] > 0) {
-      const double scale = m.stabilization_modulus[i] / m.elastic_stabilization_modulus[i];
-      m.elastic_stabilization_modulus[i] *= m.reference_weighted_volume[i] / weighted_volume[i];
-      m.stabilization_modulus[i] = scale * m.elastic_stabilization_modulus[i];
-    }
-  m.reference_weighted_volume = weighted_volume;
+  // K^-1 and m_i from the new X, G_i from them as at set-up (a yield-reduced G_i is
+  // recomputed from the material state at the next step).
+  m.reference_weighted_volume = compute_shape_tensors(m);
+  m.set_stabilization(m.stabilization);
   std::fill(m.deformation_gradient.begin(), m.deformation_gradient.end(), Mat3::Identity());
   std::fill(m.previous_deformation_gradient.begin(), m.previous_deformation_gradient.end(), Mat3::Identity());
   for (auto& mat : m.materials)

@@ -5,9 +5,9 @@
 // plastic strains. The bond families, influence weights and partial volumes are kept
 // (they were chosen for the original lattice: the equilibration strains are small).
 // Not carried over: the stabilisation force of the old reference (z = 0 afterwards), so
-// a body at rest feels a small imbalance (5.5e-4 g in the geostatic column test). The
-// run loop does not call this yet: checkpoints do not store a moved reference, which
-// stages (issue 5) must add.
+// a body at rest feels a small imbalance (5.5e-4 g in the geostatic column test; the
+// Sainte-Monique layer, whose equilibrium leans more on the penalty, bounced by ~0.3 m).
+// A stage calls it with re_reference="true"; checkpoints store the moved reference.
 #pragma once
 
 namespace periporo {
