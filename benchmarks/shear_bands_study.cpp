@@ -3,7 +3,7 @@
 // and width, second-order work in the bands, wall time. The figures of
 // docs/examples/shear_bands.md come from this program.
 //
-// usage: shear_bands_study [resolution|stabilization|timing|single SPACING COEFFICIENT [YIELDING_FACTOR [MODULUS]]]
+// usage: shear_bands_study [resolution|stabilization|bifurcation|timing|single SPACING COEFFICIENT [YIELDING_FACTOR [MODULUS]]]
 #include <tbb/global_control.h>
 
 #include <chrono>
@@ -13,6 +13,7 @@
 #include <string>
 
 #include "examples/shear_bands/band_analysis.hpp"
+#include "examples/shear_bands/bifurcation.hpp"
 #include "examples/shear_bands/run_example.hpp"
 
 using namespace periporo;
@@ -35,6 +36,34 @@ void print_row(const shear_bands::RunResult& res) {
   std::fflush(stdout);
 }
 
+// The scene's material on the homogeneous biaxial path: when the acoustic tensor first
+// becomes singular, and the band inclination it predicts.
+void print_bifurcation() {
+  Registry registry = Registry::with_builtins();
+  PluginLoader plugins({PERIPORO_TEST_PLUGIN_DIR});
+  Scene scene = build_scene_from_file(std::filesystem::path(PERIPORO_SOURCE_DIR) / "examples/shear_bands/shear_bands.xml",
+                                      registry, plugins, SceneOptions{});
+  const ConstitutiveModel& material = *scene.simulation->model.materials.front().model;
+  const auto samples = shear_bands::biaxial_localization(material, 1e5, -0.2, 2000);
+  const double height = 2.0;
+  std::printf("| axial log strain | platen u for a 2 m specimen (m) | axial stress (kPa) | min det Q / (M G) | band angle (deg) |\n");
+  std::printf("|---|---|---|---|---|\n");
+  for (std::size_t k = 0; k < samples.size(); k += samples.size() / 40) {
+    const auto& s = samples[k];
+    std::printf("| %.4f | %.4f | %.1f | %.4f | %.2f |\n", s.axial_log_strain, height * (1 - std::exp(s.axial_log_strain)),
+                s.axial_stress / 1e3, s.min_determinant, s.band_angle_deg);
+  }
+  double peak = 0;
+  for (const auto& s : samples) peak = std::max(peak, s.axial_stress);
+  std::printf("\npeak axial stress on the path: %.1f kPa\n", peak / 1e3);
+  if (const auto* b = shear_bands::first_bifurcation(samples))
+    std::printf("first loss of ellipticity: axial log strain %.4f (platen u = %.4f m), axial stress %.1f kPa, band %.2f deg\n",
+                b->axial_log_strain, height * (1 - std::exp(b->axial_log_strain)), b->axial_stress / 1e3,
+                b->band_angle_deg);
+  else
+    std::printf("the acoustic tensor stays positive definite along the path\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -52,6 +81,8 @@ int main(int argc, char** argv) {
   } else if (what == "stabilization") {
     print_header();
     for (double c : {0.5, 0.1, 0.05, 0.02, 0.01}) print_row(shear_bands::run_example(0.025, c, 1.025));
+  } else if (what == "bifurcation") {
+    print_bifurcation();
   } else if (what == "timing") {
     for (int threads : {1, 2}) {
       tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
@@ -60,7 +91,7 @@ int main(int argc, char** argv) {
                   res.points, threads, res.wall_seconds);
     }
   } else {
-    std::fprintf(stderr, "usage: shear_bands_study [resolution|stabilization|timing|single DX C [YF [MODULUS]]]\n");
+    std::fprintf(stderr, "usage: shear_bands_study [resolution|stabilization|bifurcation|timing|single DX C [YF [MODULUS]]]\n");
     return 2;
   }
   return 0;

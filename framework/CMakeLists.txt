@@ -11,6 +11,7 @@ add_library(periporo_core SHARED
   periporo/constitutive/elastic_moduli.cpp
   periporo/constitutive/material_point.cpp
   periporo/constitutive/loading_path.cpp
+  periporo/constitutive/localization.cpp
   periporo/geometry/shape.cpp
   periporo/geometry/lattice.cpp
   periporo/discretization/bond_families.cpp

@@ -57,7 +57,8 @@ periporo_test_suite(verification
   verification/test_bond_failure.cpp
   verification/test_stages_events.cpp
   verification/test_contact.cpp
-  verification/test_split_stabilization.cpp)
+  verification/test_split_stabilization.cpp
+  verification/test_localization.cpp)
 target_link_libraries(test_verification PRIVATE periporo_verification)
 periporo_test_suite(regression
   regression/test_determinism.cpp

@@ -8,8 +8,8 @@
 namespace periporo {
 
 MaterialPoint::MaterialPoint(const ConstitutiveModel& model)
-    : model_(model), state_(model.state_size(), 0.0) {
-  if (!state_.empty()) model_.initialize_state(state_.data(), 1);
+    : model_(&model), state_(model.state_size(), 0.0) {
+  if (!state_.empty()) model_->initialize_state(state_.data(), 1);
 }
 
 Mat3 MaterialPoint::trial(const Mat3& F_new, double dt, std::vector<double>& state_out) const {
@@ -25,7 +25,7 @@ Mat3 MaterialPoint::trial(const Mat3& F_new, double dt, std::vector<double>& sta
   u.state = state_out.data();
   u.state_stride = state_out.size();
   u.dt = dt;
-  model_.update_stress(u);
+  model_->update_stress(u);
   return P;
 }
 
@@ -49,7 +49,7 @@ void MaterialPoint::mixed_step(const std::array<bool, 3>& stress_controlled, con
     const Mat3 F = e.array().exp().matrix().asDiagonal();
     return Mat3(trial(F, dt, scratch) * F.transpose());
   };
-  const double scale = model_.elastic_moduli().bulk;
+  const double scale = model_->elastic_moduli().bulk;
   const int n = static_cast<int>(free.size());
   for (int iteration = 0; n > 0; ++iteration) {
     const Mat3 tau = tau_of(log_stretch);
@@ -78,7 +78,7 @@ void MaterialPoint::mixed_step(const std::array<bool, 3>& stress_controlled, con
 }
 
 std::vector<double> MaterialPoint::outputs() const {
-  const auto fields = model_.output_fields();
+  const auto fields = model_->output_fields();
   std::vector<double> values(fields.size());
   const Index zero = 0;
   StressUpdate u;
@@ -89,7 +89,7 @@ std::vector<double> MaterialPoint::outputs() const {
   u.P = const_cast<Mat3*>(&P_);
   u.state = const_cast<double*>(state_.data());
   u.state_stride = state_.size();
-  for (std::size_t f = 0; f < fields.size(); ++f) model_.evaluate_output(u, f, &values[f]);
+  for (std::size_t f = 0; f < fields.size(); ++f) model_->evaluate_output(u, f, &values[f]);
   return values;
 }
 

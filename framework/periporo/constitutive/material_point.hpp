@@ -18,6 +18,13 @@ class MaterialPoint {
   // Advances to F_new (from the current F) and returns the new first Piola stress.
   const Mat3& step(const Mat3& F_new, double dt = 1.0);
 
+  // The stress the model would give at F_new from the committed state, which is left
+  // unchanged (for tangents by finite differences).
+  Mat3 probe(const Mat3& F_new, double dt = 1.0) const {
+    std::vector<double> scratch;
+    return trial(F_new, dt, scratch);
+  }
+
   // One step along fixed principal axes: for each axis, stress_controlled[k] says
   // whether target[k] is the Kirchhoff stress tau_kk or the log strain ln(F_kk) to
   // reach at the end of the step. Solves for the stress-controlled stretches by Newton
@@ -31,13 +38,13 @@ class MaterialPoint {
   std::vector<double>& state() { return state_; }
   // Current value of every output field of the model, in output_fields() order.
   std::vector<double> outputs() const;
-  const ConstitutiveModel& model() const { return model_; }
+  const ConstitutiveModel& model() const { return *model_; }
 
  private:
   // Evaluates the model at F_new from the committed state without committing.
   Mat3 trial(const Mat3& F_new, double dt, std::vector<double>& state_out) const;
 
-  const ConstitutiveModel& model_;
+  const ConstitutiveModel* model_;  // a pointer, so that points can be copied and assigned
   std::vector<double> state_;
   Mat3 F_ = Mat3::Identity();
   Mat3 P_ = Mat3::Zero();

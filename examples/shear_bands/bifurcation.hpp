@@ -1,0 +1,54 @@
+// The continuum prediction for example 1: a single material point on the plane-strain
+// biaxial path of the specimen (confinement p0 on one in-plane axis, axial compression on
+// the other), with the acoustic tensor checked after every step. Gives the axial strain at
+// which a band first becomes possible and its inclination, independently of any
+// discretisation.
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "periporo/constitutive/loading_path.hpp"
+#include "periporo/constitutive/localization.hpp"
+
+namespace periporo::shear_bands {
+
+struct BiaxialSample {
+  double axial_log_strain = 0;  // compression negative
+  double axial_stress = 0;      // -tau_axial (Pa, compression positive)
+  double min_determinant = 0;   // normalised min det Q (scan_in_plane)
+  double band_angle_deg = 0;    // from the confining (minor principal stress) axis, current configuration
+};
+
+// Axial direction x, confinement on y, plane strain in z; `axial_strain` < 0. One
+// sample per step.
+inline std::vector<BiaxialSample> biaxial_localization(const ConstitutiveModel& material, double confinement,
+                                                       double axial_strain, long steps) {
+  MaterialPoint point(material);
+  LoadingPath consolidation;
+  consolidation.kind = LoadingPath::Kind::biaxial;
+  consolidation.confining_stress = confinement;
+  consolidation.steps = 0;
+  run_loading_path(point, consolidation, [](long, const MaterialPoint&) {});
+  std::vector<BiaxialSample> samples;
+  const double start = std::log(point.deformation_gradient()(0, 0));
+  for (long n = 1; n <= steps; ++n) {
+    const MaterialPoint before = point;
+    const double axial = start + (axial_strain - start) * double(n) / double(steps);
+    point.mixed_step({false, true, false}, Vec3(axial, -confinement, 0.0));
+    const NominalTangent A = nominal_tangent(before, point.deformation_gradient());
+    const InPlaneLocalization loc = scan_in_plane(A, point.deformation_gradient(), material.elastic_moduli());
+    samples.push_back({axial, -point.kirchhoff_stress()(0, 0), loc.min_determinant,
+                       90.0 - std::abs(loc.band_angle_deg)});
+  }
+  return samples;
+}
+
+// The first sample at which a band can form, if any.
+inline const BiaxialSample* first_bifurcation(const std::vector<BiaxialSample>& samples) {
+  for (const auto& s : samples)
+    if (s.min_determinant <= 0) return &s;
+  return nullptr;
+}
+
+}  // namespace periporo::shear_bands
