@@ -22,16 +22,16 @@ namespace {
 
 void print_header() {
   std::printf("| dx (m) | points | C_s | peak (kN/m) | u at peak (m) | final (kN/m) | drop | max/mean eps_p |"
-              " band angles (deg) | band widths (m) | W2 band / outside (MPa/s^2) | W2<0 in band | wall (s) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              " band angles (deg) | at u = 0.25 m | band widths (m) | W2 band / outside (MPa/s^2) | W2<0 in band | wall (s) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
 }
 
 void print_row(const shear_bands::RunResult& res) {
   const auto& r = res.report;
-  std::printf("| %.4g | %zu | %.3g | %.1f | %.3f | %.1f | %.1f %% | %.1f | %.1f / %.1f | %.3f / %.3f | %.3g / %.3g | %.0f %% | %.1f |\n",
+  std::printf("| %.4g | %zu | %.3g | %.1f | %.3f | %.1f | %.1f %% | %.1f | %.1f / %.1f | %.1f / %.1f | %.3f / %.3f | %.3g / %.3g | %.0f %% | %.1f |\n",
               res.spacing, res.points, res.stabilization, r.peak_force / 1e3, r.peak_displacement,
               r.final_force / 1e3, 100 * r.softening, r.max_strain / r.mean_strain, r.rising.angle_deg,
-              r.falling.angle_deg, r.rising.width, r.falling.width, r.w2_band / 1e6, r.w2_outside / 1e6,
+              r.falling.angle_deg, res.formation.rising.angle_deg, res.formation.falling.angle_deg, r.rising.width, r.falling.width, r.w2_band / 1e6, r.w2_outside / 1e6,
               100 * r.w2_negative_fraction_band, res.wall_seconds);
   std::fflush(stdout);
 }
@@ -46,12 +46,13 @@ void print_bifurcation() {
   const ConstitutiveModel& material = *scene.simulation->model.materials.front().model;
   const auto samples = shear_bands::biaxial_localization(material, 1e5, -0.2, 2000);
   const double height = 2.0;
-  std::printf("| axial log strain | platen u for a 2 m specimen (m) | axial stress (kPa) | min det Q / (M G) | band angle (deg) |\n");
-  std::printf("|---|---|---|---|---|\n");
+  std::printf("| axial log strain | platen u for a 2 m specimen (m) | axial stress (kPa) | min det Q / (M G) | band angle (deg) | band-mode W2 / G |\n");
+  std::printf("|---|---|---|---|---|---|\n");
   for (std::size_t k = 0; k < samples.size(); k += samples.size() / 40) {
     const auto& s = samples[k];
-    std::printf("| %.4f | %.4f | %.1f | %.4f | %.2f |\n", s.axial_log_strain, height * (1 - std::exp(s.axial_log_strain)),
-                s.axial_stress / 1e3, s.min_determinant, s.band_angle_deg);
+    std::printf("| %.4f | %.4f | %.1f | %.4f | %.2f | %.4f |\n", s.axial_log_strain,
+                height * (1 - std::exp(s.axial_log_strain)), s.axial_stress / 1e3, s.min_determinant, s.band_angle_deg,
+                s.band_mode_second_order_work);
   }
   double peak = 0;
   for (const auto& s : samples) peak = std::max(peak, s.axial_stress);
@@ -77,16 +78,16 @@ int main(int argc, char** argv) {
                                        argc >= 5 ? std::atof(argv[4]) : 1.0, argc == 6 ? argv[5] : "elastic"));
   } else if (what == "resolution") {
     print_header();
-    for (double dx : {0.05, 0.025, 0.0125}) print_row(shear_bands::run_example(dx, 0.02, 1.025));
+    for (double dx : {0.05, 0.025, 0.0125}) print_row(shear_bands::run_example(dx, 0.005, 1.025));
   } else if (what == "stabilization") {
     print_header();
-    for (double c : {0.5, 0.1, 0.05, 0.02, 0.01}) print_row(shear_bands::run_example(0.025, c, 1.025));
+    for (double c : {0.5, 0.1, 0.02, 0.01, 0.005, 0.002}) print_row(shear_bands::run_example(0.025, c, 1.025));
   } else if (what == "bifurcation") {
     print_bifurcation();
   } else if (what == "timing") {
     for (int threads : {1, 2}) {
       tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
-      const auto res = shear_bands::run_example(0.025, 0.02, 1.025, /*analyse=*/false);
+      const auto res = shear_bands::run_example(0.025, 0.005, 1.025, /*analyse=*/false);
       std::printf("paper-size run (40 x 80 + platens, %zu points, 10250 steps): %d thread(s): %.2f s\n",
                   res.points, threads, res.wall_seconds);
     }

@@ -33,7 +33,7 @@ struct Report {
   double softening = 0;  // (peak - final) / peak
   double max_strain = 0, mean_strain = 0;
   Band rising, falling;  // band through bottom-left/top-right, and top-left/bottom-right
-  double w2_band = 0, w2_outside = 0;  // mean nonlocal second-order work in and outside bands
+  double w2_band = 0, w2_outside = 0;  // mean second-order work (the field given) in and outside bands
   double w2_negative_fraction_band = 0;  // fraction of band points with W2 < 0
 };
 
@@ -54,7 +54,7 @@ inline std::vector<double> material_field(const Model& m, const std::string& nam
 
 // A band through the centre of the specimen: its inclination is the angle (from the
 // horizontal) of the line through the centre along which the mean plastic strain is
-// largest (a ridge search over 20-85 deg in 0.25 deg steps); its width is the full width at
+// largest (a ridge search over 20-85 deg in 0.1 deg steps); its width is the full width at
 // half maximum of the strain profile across that line. `d` are positions relative to the
 // centre of the points of one pair of opposite quadrants (the arms of one band), `sign`
 // +1 for the rising band, -1 for the falling one.
@@ -63,19 +63,21 @@ inline Band fit_band(const std::vector<Eigen::Vector2d>& d, const std::vector<do
   Band b;
   b.points = d.size();
   if (d.size() < 3) return b;
-  auto profile_mean = [&](double theta, double half_width) {
+  // Mean strain near the line, weighted by a Gaussian of the distance (standard deviation
+  // 1.5 dx): a smooth function of theta, so its maximum does not jump between lattice rows.
+  auto profile_mean = [&](double theta, double sigma) {
     const Eigen::Vector2d normal(-std::sin(theta), sign * std::cos(theta));
-    double sum = 0;
-    int n = 0;
-    for (std::size_t k = 0; k < d.size(); ++k)
-      if (std::abs(d[k].dot(normal)) <= half_width) {
-        sum += strain[k];
-        ++n;
-      }
-    return n ? sum / n : 0.0;
+    double sum = 0, weights = 0;
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      const double distance = d[k].dot(normal) / sigma;
+      const double w = std::exp(-0.5 * distance * distance);
+      sum += w * strain[k];
+      weights += w;
+    }
+    return weights > 0 ? sum / weights : 0.0;
   };
   double best = -1, best_theta = 0;
-  for (double deg = 20; deg <= 85; deg += 0.25) {
+  for (double deg = 20; deg <= 85; deg += 0.1) {
     const double theta = deg * std::numbers::pi / 180.0, mean = profile_mean(theta, 1.5 * spacing);
     if (mean > best) {
       best = mean;

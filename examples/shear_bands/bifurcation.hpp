@@ -6,7 +6,11 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <vector>
+
+#include <Eigen/Eigenvalues>
 
 #include "periporo/constitutive/loading_path.hpp"
 #include "periporo/constitutive/localization.hpp"
@@ -18,7 +22,27 @@ struct BiaxialSample {
   double axial_stress = 0;      // -tau_axial (Pa, compression positive)
   double min_determinant = 0;   // normalised min det Q (scan_in_plane)
   double band_angle_deg = 0;    // from the confining (minor principal stress) axis, current configuration
+  double band_mode_second_order_work = 0;  // min_band_mode_second_order_work
+
 };
+
+// Band modes dF = g (x) N have second-order work g . Q(N) g: the least value over
+// unit g and all normals, the smallest eigenvalue of the symmetric part of Q, over G.
+// Zero at the onset of localisation (Q g = 0 there), negative beyond it.
+inline double min_band_mode_second_order_work(const NominalTangent& A, double shear_modulus) {
+  double best = std::numeric_limits<double>::infinity();
+  for (double a = 0; a < std::numbers::pi; a += std::numbers::pi / 720) {
+    const double N[2] = {std::cos(a), std::sin(a)};
+    Eigen::Matrix2d Q = Eigen::Matrix2d::Zero();
+    for (int i = 0; i < 2; ++i)
+      for (int k = 0; k < 2; ++k)
+        for (int J = 0; J < 2; ++J)
+          for (int L = 0; L < 2; ++L) Q(i, k) += N[J] * A(3 * i + J, 3 * k + L) * N[L];
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(0.5 * (Q + Q.transpose()), Eigen::EigenvaluesOnly);
+    best = std::min(best, eig.eigenvalues()[0]);
+  }
+  return best / shear_modulus;
+}
 
 // Axial direction x, confinement on y, plane strain in z; `axial_strain` < 0. One
 // sample per step.
@@ -39,7 +63,7 @@ inline std::vector<BiaxialSample> biaxial_localization(const ConstitutiveModel& 
     const NominalTangent A = nominal_tangent(before, point.deformation_gradient());
     const InPlaneLocalization loc = scan_in_plane(A, point.deformation_gradient(), material.elastic_moduli());
     samples.push_back({axial, -point.kirchhoff_stress()(0, 0), loc.min_determinant,
-                       90.0 - std::abs(loc.band_angle_deg)});
+                       90.0 - std::abs(loc.band_angle_deg), min_band_mode_second_order_work(A, material.elastic_moduli().shear)});
   }
   return samples;
 }

@@ -20,7 +20,8 @@ struct RunResult {
   double spacing = 0, stabilization = 0, wall_seconds = 0;
   Size points = 0;
   std::vector<LoadPoint> curve;
-  Report report;
+  Report report;     // at the end of the run
+  Report formation;  // at platen displacement `formation_displacement` (bands just formed)
 };
 
 inline std::string number(double v) {
@@ -31,7 +32,8 @@ inline std::string number(double v) {
 }
 
 inline RunResult run_example(double spacing, double stabilization, double end_time, bool analyse_result = true,
-                             double yielding_factor = 1, const std::string& modulus = "elastic") {
+                             double yielding_factor = 1, const std::string& modulus = "elastic",
+                             double formation_displacement = 0.25) {
   Registry registry = Registry::with_builtins();
   PluginLoader plugins({PERIPORO_TEST_PLUGIN_DIR});
   const double layer = 2 * 3.015 * spacing;
@@ -64,10 +66,14 @@ inline RunResult run_example(double spacing, double stabilization, double end_ti
     if (p.step % 25 != 0 && p.step != p.total_steps) return;
     const double u = -m.displacement[2 * top.front() + 1];
     result.curve.push_back({u, -m.reaction_force(top).y()});
+    if (analyse_result && u >= formation_displacement && result.formation.peak_force == 0)
+      result.formation = analyse(m, result.curve, 1.0, 2.0);
   });
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (analyse_result) {
-    const auto it = m.extra_fields.find("second_order_work_nonlocal");
+    // The objective form: dP:dF carries initial-stress terms that are positive in a band
+    // sheared under confinement (docs/examples/shear_bands.md).
+    const auto it = m.extra_fields.find("second_order_work_objective");
     result.report = analyse(m, result.curve, 1.0, 2.0, it == m.extra_fields.end() ? nullptr : &it->second.values);
   }
   return result;

@@ -23,15 +23,17 @@
     dx), following the deformed surface (J F^-T N);
   - no imperfection: the rough platens make the corners the natural nucleation sites;
   - Drucker-Prager cone matched to Mohr-Coulomb for plane strain with non-associated
-    flow (exact plane-strain collapse); stabilisation coefficient 0.02, the value that
-    lets the bands form at this horizon (see the sensitivity study in the docs page).
+    flow (exact plane-strain collapse); stabilisation coefficient 0.005: larger values
+    resist the non-affine deformation that a band is and delay or suppress the softening,
+    smaller ones let lattice (zero-energy) modes show at the sides (see the sensitivity
+    study in the docs page).
 -->
 <periporo dimension="2" title="paper example 1: conjugate shear bands">
   <plugins><plugin name="drucker_prager"/></plugins>
 
   <discretization spacing="0.025" horizon_ratio="3.015" partial_volume="linear"/>
   <influence type="constant"/>
-  <stabilization coefficient="0.02"/>
+  <stabilization coefficient="0.005"/>
 
   <materials>
     <material name="soil" type="drucker_prager" density="1600"
@@ -69,7 +71,7 @@
     <output type="vtk" at="0.275 0.65 1.025"
             fields="displacement velocity stress J material_id material_fields"/>
     <output type="point_table" at="0.275 0.65 1.025"
-            fields="displacement deformation_gradient equivalent_plastic_shear_strain plastic_volumetric_strain second_order_work_nonlocal second_order_work_normalized"/>
+            fields="displacement deformation_gradient equivalent_plastic_shear_strain plastic_volumetric_strain second_order_work_nonlocal second_order_work_normalized second_order_work_objective second_order_work_objective_normalized"/>
     <output type="region_history" region="top_platen" every_steps="50"/>
     <output type="region_history" region="bottom_platen" every_steps="50"/>
   </outputs>

@@ -1,7 +1,10 @@
 // Second-order work (numerics.md 6): the instability indicator of Hill, in its local
 // finite-strain form W2 = dP : dF and its nonlocal (state-based) form
 //   W2_nl,i = sum_j dT_ij . dY_ij beta V_j = dP_i : dF_i + G_i sum_j w_ij |dz_ij|^2,
-// the stabilisation part reported separately since it can only raise W2. Rates are
+// the stabilisation part reported separately since it can only raise W2; and the
+// objective form tau^J : d (Jaumann rate of the Kirchhoff stress on the rate of
+// deformation), which leaves out the initial-stress terms of dP:dF: under a confining
+// stress those are positive in a shearing band and can hide its softening. Rates are
 // increments over the last step divided by dt^2. Created only when an output asks for
 // one of its fields; it then keeps P and x of the previous step (a copy per step).
 #include <cmath>
@@ -19,15 +22,17 @@ class SecondOrderWork final : public Diagnostic {
   explicit SecondOrderWork(const Parameters&) {}
   static ParameterSchema schema() { return {}; }
   static const char* summary() {
-    return "Second-order work dP:dF (local), its normalised form, the nonlocal bond form and "
-           "its stabilisation part; fields second_order_work*.";
+    return "Second-order work dP:dF (local), its normalised form, the nonlocal bond form, "
+           "its stabilisation part, and the objective form dtau^J:d; fields second_order_work*.";
   }
 
   std::vector<StateVariable> fields() const override {
     return {{"second_order_work", 1, "local dP:dF / dt^2 over the last step (Pa/s^2)"},
             {"second_order_work_normalized", 1, "dP:dF / (|dP| |dF|), in [-1, 1]"},
             {"second_order_work_nonlocal", 1, "sum_j dT.dY beta V / dt^2: local plus stabilisation part"},
-            {"second_order_work_stabilization", 1, "G sum_j w |dz|^2 / dt^2, the stabilisation part (>= 0)"}};
+            {"second_order_work_stabilization", 1, "G sum_j w |dz|^2 / dt^2, the stabilisation part (>= 0)"},
+            {"second_order_work_objective", 1, "objective form dtau^J : d / dt^2 (Pa/s^2, reference volume)"},
+            {"second_order_work_objective_normalized", 1, "dtau^J : d / (|dtau^J| |d|), in [-1, 1]"}};
   }
 
   void bind(Model& m) override {
@@ -48,6 +53,8 @@ class SecondOrderWork final : public Diagnostic {
     auto& normalized = m.extra_fields.at("second_order_work_normalized").values;
     auto& nonlocal = m.extra_fields.at("second_order_work_nonlocal").values;
     auto& stabilization = m.extra_fields.at("second_order_work_stabilization").values;
+    auto& objective = m.extra_fields.at("second_order_work_objective").values;
+    auto& objective_normalized = m.extra_fields.at("second_order_work_objective_normalized").values;
     parallel_for_chunks(m.point_count(), [&](Size begin, Size end) {
       for (Size i = begin; i < end; ++i) {
         const Mat3 dP = m.piola_stress[i] - P_old_[i];
@@ -59,11 +66,28 @@ class SecondOrderWork final : public Diagnostic {
         normalized[i] = norms > 0 ? w2 / norms : 0.0;
         stabilization[i] = stab / dt2;
         nonlocal[i] = (w2 + stab) / dt2;
+        const Jaumann o = jaumann_work(P_old_[i], F_old_[i], m.piola_stress[i], m.deformation_gradient[i]);
+        objective[i] = o.work / dt2;
+        objective_normalized[i] = o.norms > 0 ? o.work / o.norms : 0.0;
       }
     });
   }
 
  private:
+  // Increments over the step, at the midpoint configuration: l = dF F^-1, d = sym l,
+  // w = skew l, tau = P F^T, dtau^J = dtau - w tau + tau w.
+  struct Jaumann {
+    double work, norms;
+  };
+  static Jaumann jaumann_work(const Mat3& P0, const Mat3& F0, const Mat3& P1, const Mat3& F1) {
+    const Mat3 F = 0.5 * (F0 + F1);
+    const Mat3 l = (F1 - F0) * F.inverse();
+    const Mat3 d = 0.5 * (l + l.transpose()), w = 0.5 * (l - l.transpose());
+    const Mat3 tau = 0.5 * (P0 * F0.transpose() + P1 * F1.transpose());
+    const Mat3 dtau = P1 * F1.transpose() - P0 * F0.transpose() - w * tau + tau * w;
+    return {(dtau.array() * d.array()).sum(), dtau.norm() * d.norm()};
+  }
+
   // G_i sum_j w_ij |dz_ij|^2 with dz = dY - dF xi.
   template <int D>
   double stabilization_part(const Model& m, Size i, const Mat3& dF3) const {

@@ -1,27 +1,56 @@
-// The paper's example 1 at its own resolution (40 x 80 points) with stabilisation 0.01,
-// run to the end of the loading: the checks that our model currently meets (see
-// docs/examples/shear_bands.md for the full comparison, including what it does not yet
-// reproduce).
+// The paper's example 1 at its own resolution (40 x 80 points, the scene's stabilisation
+// 0.005), run to the end of the loading, against two independent predictions: the
+// homogeneous plane-strain Mohr-Coulomb peak load, and the continuum localisation
+// analysis of the same material on the biaxial path (acoustic tensor, bifurcation.hpp),
+// which says when a band can first form and at what inclination. See
+// docs/examples/shear_bands.md for the full comparison, including what it does not
+// reproduce (negative second-order work in the bands).
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
+#include "examples/shear_bands/bifurcation.hpp"
 #include "examples/shear_bands/run_example.hpp"
 
 using namespace periporo;
 
-TEST_CASE("example 1: peak near the Mohr-Coulomb estimate, softening, two localised conjugate bands") {
-  const auto result = shear_bands::run_example(0.025, 0.01, 1.025);
+TEST_CASE("example 1: peak near the Mohr-Coulomb estimate and the continuum bifurcation, softening, two "
+          "conjugate bands at the predicted inclination") {
+  const auto result = shear_bands::run_example(0.025, 0.005, 1.025);
   const auto& r = result.report;
+  const auto& formed = result.formation;  // at u = 0.25 m, just after the bands form
+
+  // The continuum prediction, from a single material point of the scene's material.
+  Registry registry = Registry::with_builtins();
+  PluginLoader plugins({PERIPORO_TEST_PLUGIN_DIR});
+  Scene scene = build_scene_from_file(std::filesystem::path(PERIPORO_SOURCE_DIR) / "examples/shear_bands/shear_bands.xml",
+                                      registry, plugins, SceneOptions{});
+  const auto samples = shear_bands::biaxial_localization(*scene.simulation->model.materials.front().model, 1e5,
+                                                         -0.2, 1000);
+  const auto* onset = shear_bands::first_bifurcation(samples);
+  REQUIRE(onset != nullptr);
+  const double u_onset = 2.0 * (1 - std::exp(onset->axial_log_strain));  // 2 m specimen
+  // The inclination the continuum gives at u = 0.25 m, where the bands are measured.
+  double angle_at_formation = onset->band_angle_deg;
+  for (const auto& s : samples)
+    if (2.0 * (1 - std::exp(s.axial_log_strain)) <= 0.25) angle_at_formation = s.band_angle_deg;
+
   const double estimate = shear_bands::mohr_coulomb_peak_stress(1e5, 2e4, 35);  // N per m, 1 m wide
   INFO("peak " << r.peak_force << " N/m at u = " << r.peak_displacement << " m; estimate " << estimate
-               << "; final " << r.final_force << "; max/mean strain " << r.max_strain / r.mean_strain
-               << "; bands " << r.rising.angle_deg << " / " << r.falling.angle_deg << " deg");
+               << "; continuum onset at u = " << u_onset << " m; final " << r.final_force << "; max/mean strain "
+               << r.max_strain / r.mean_strain << "; bands at u = 0.25 m " << formed.rising.angle_deg << " / "
+               << formed.falling.angle_deg << " deg, continuum " << angle_at_formation << " deg");
   CHECK(std::abs(r.peak_force - estimate) / estimate < 0.10);
-  CHECK(r.peak_displacement < 0.3);  // the peak is inside the loading, not at its end
-  CHECK(r.softening > 0.01);         // the load falls after the peak
+  // The load peaks where the material first allows a band: within 0.05 m of platen travel
+  // (2.5 % axial strain; the 80 x 160 run peaks 0.04 m early, docs/examples/shear_bands.md).
+  CHECK(std::abs(r.peak_displacement - u_onset) < 0.05);
+  CHECK(r.softening > 0.03);  // and falls after it
   CHECK(r.max_strain > 3 * r.mean_strain);
-  // Two bands, mirror images of each other, steeper than 45 deg and not steeper than the
-  // Coulomb angle 45 + phi/2 = 62.5 deg.
-  CHECK(r.rising.angle_deg == Approx(r.falling.angle_deg).margin(1.0));
-  CHECK(r.rising.angle_deg > 45.0);
-  CHECK(r.rising.angle_deg < 62.5);
+  // Two mirror-image bands within 3 deg of the continuum inclination (54 deg, between the
+  // Roscoe angle 52.5 and the Coulomb angle 62.5); the resolution study gives 51.2, 51.8
+  // and 53.0 deg at 20 x 40, 40 x 80 and 80 x 160 points.
+  CHECK(formed.rising.angle_deg == Approx(formed.falling.angle_deg).margin(1.0));
+  CHECK(std::abs(formed.rising.angle_deg - angle_at_formation) < 3.0);
+  CHECK(angle_at_formation > 52.5);
+  CHECK(angle_at_formation < 62.5);
 }

@@ -4,6 +4,7 @@
 // diagnostic exists only when an output asks for its fields.
 #include <catch2/catch.hpp>
 
+#include <Eigen/Geometry>
 #include <random>
 
 #include "periporo/simulation/model.hpp"
@@ -87,4 +88,67 @@ TEST_CASE("nonlocal second-order work equals the bond sum of dT . dY and splits 
   REQUIRE(scale > 0);
   CHECK(worst < 1e-9 * scale);
   CHECK(min_stab >= 0);
+}
+
+namespace {
+// Every point carried by the affine map x = A X (the same map at every point, so F = A).
+void place_affine(Model& m, const Eigen::Matrix2d& A) {
+  for (Size i = 0; i < m.point_count(); ++i) {
+    const Eigen::Vector2d X(m.reference_position[2 * i], m.reference_position[2 * i + 1]);
+    const Eigen::Vector2d u = A * X - X;
+    m.displacement[2 * i] = u.x();
+    m.displacement[2 * i + 1] = u.y();
+  }
+  m.update_positions();
+  m.compute_internal_force(1e-3);
+}
+}  // namespace
+
+TEST_CASE("objective second-order work: zero for a rigid rotation of a stressed state, e:D:e for a small "
+          "elastic increment from F = 1") {
+  testing::Environment env;
+  const char* output = "<outputs><output type=\"vtk\" fields=\"second_order_work_objective\"/></outputs>\n";
+  Scene scene = env.build(testing::block_scene(2, {{"upper", "1 1"}}, output));
+  Simulation& sim = *scene.simulation;
+  Model& m = sim.model;
+  auto& diagnostic = *sim.diagnostics.front();
+  const auto& objective = m.extra_fields.at("second_order_work_objective").values;
+  const auto& nominal = m.extra_fields.at("second_order_work").values;
+  const double dt = 1e-3;
+
+  // A stretched state (stress of order 1e4 Pa), then rotated rigidly by 1e-3 rad.
+  Eigen::Matrix2d stretch;
+  stretch << 1.02, 0.01, 0.0, 0.99;
+  place_affine(m, stretch);
+  diagnostic.before_step(m);
+  const double angle = 1e-3;
+  place_affine(m, Eigen::Rotation2Dd(angle).toRotationMatrix() * stretch);
+  m.time += dt;
+  diagnostic.update(m);
+  double worst_objective = 0, least_nominal = 1e300;
+  for (Size i = 0; i < m.point_count(); ++i) {
+    worst_objective = std::max(worst_objective, std::abs(objective[i]));
+    least_nominal = std::min(least_nominal, std::abs(nominal[i]));
+  }
+  INFO("objective " << worst_objective << " (point 0: " << objective[0] << "), nominal at least " << least_nominal
+                     << " Pa/s^2");
+  // dP:dF of a rotation is of order |P| angle^2 / dt^2, the objective form must vanish to
+  // the order of the midpoint rule (angle^3).
+  CHECK(least_nominal > 1e3);
+  CHECK(worst_objective < 1e-2 * least_nominal);
+
+  // Small strain from the unstressed state: dtau^J : d = e : D : e = K tr(e)^2 + 2G |dev e|^2,
+  // with plane strain (e_zz = 0).
+  const double K = 1e6, G = 6e5;
+  place_affine(m, Eigen::Matrix2d::Identity());
+  diagnostic.before_step(m);
+  Eigen::Matrix2d e;
+  e << 2e-6, 1e-6, 1e-6, -3e-6;
+  place_affine(m, Eigen::Matrix2d::Identity() + e);
+  m.time += dt;
+  diagnostic.update(m);
+  const double tr = e.trace();
+  const Mat3 e3 = (Mat3() << e(0, 0), e(0, 1), 0, e(1, 0), e(1, 1), 0, 0, 0, 0).finished();
+  const double expected = (K * tr * tr + 2 * G * (e3 - tr / 3 * Mat3::Identity()).squaredNorm()) / (dt * dt);
+  for (Size i = 0; i < m.point_count(); i += 7) CHECK(objective[i] == Approx(expected).epsilon(1e-4));
 }
