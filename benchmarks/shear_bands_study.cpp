@@ -3,7 +3,7 @@
 // and width, second-order work in the bands, wall time. The figures of
 // docs/examples/shear_bands.md come from this program.
 //
-// usage: shear_bands_study [resolution|stabilization|bifurcation|timing|single SPACING COEFFICIENT [YIELDING_FACTOR [MODULUS]]]
+// usage: shear_bands_study [resolution|stabilization|bifurcation [CSV]|timing|single SPACING COEFFICIENT [YIELDING_FACTOR [MODULUS]]]
 #include <tbb/global_control.h>
 
 #include <chrono>
@@ -38,7 +38,9 @@ void print_row(const shear_bands::RunResult& res) {
 
 // The scene's material on the homogeneous biaxial path: when the acoustic tensor first
 // becomes singular, and the band inclination it predicts.
-void print_bifurcation() {
+// With `csv`, also writes every sample with the homogeneous specimen's platen force
+// tau_axial / lambda_axial x 1 m (the Cauchy stress on the current width), for plotting.
+void print_bifurcation(const char* csv) {
   Registry registry = Registry::with_builtins();
   PluginLoader plugins({PERIPORO_TEST_PLUGIN_DIR});
   Scene scene = build_scene_from_file(std::filesystem::path(PERIPORO_SOURCE_DIR) / "examples/shear_bands/shear_bands.xml",
@@ -56,6 +58,18 @@ void print_bifurcation() {
   }
   double peak = 0;
   for (const auto& s : samples) peak = std::max(peak, s.axial_stress);
+  if (csv) {
+    std::FILE* out = std::fopen(csv, "w");
+    if (!out) {
+      std::fprintf(stderr, "cannot write %s\n", csv);
+      std::exit(1);
+    }
+    std::fprintf(out, "axial_log_strain,platen_displacement,axial_stress,platen_force,acoustic_determinant,band_angle\n");
+    for (const auto& s : samples)
+      std::fprintf(out, "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", s.axial_log_strain, height * (1 - std::exp(s.axial_log_strain)),
+                   s.axial_stress, s.axial_stress / std::exp(s.axial_log_strain), s.min_determinant, s.band_angle_deg);
+    std::fclose(out);
+  }
   std::printf("\npeak axial stress on the path: %.1f kPa\n", peak / 1e3);
   if (const auto* b = shear_bands::first_bifurcation(samples))
     std::printf("first loss of ellipticity: axial log strain %.4f (platen u = %.4f m), axial stress %.1f kPa, band %.2f deg\n",
@@ -82,8 +96,8 @@ int main(int argc, char** argv) {
   } else if (what == "stabilization") {
     print_header();
     for (double c : {0.5, 0.1, 0.02, 0.01, 0.005, 0.002}) print_row(shear_bands::run_example(0.025, c, 1.025));
-  } else if (what == "bifurcation") {
-    print_bifurcation();
+  } else if (what == "bifurcation" && argc <= 3) {
+    print_bifurcation(argc == 3 ? argv[2] : nullptr);
   } else if (what == "timing") {
     for (int threads : {1, 2}) {
       tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
@@ -92,7 +106,7 @@ int main(int argc, char** argv) {
                   res.points, threads, res.wall_seconds);
     }
   } else {
-    std::fprintf(stderr, "usage: shear_bands_study [resolution|stabilization|bifurcation|timing|single DX C [YF [MODULUS]]]\n");
+    std::fprintf(stderr, "usage: shear_bands_study [resolution|stabilization|bifurcation [CSV]|timing|single DX C [YF [MODULUS]]]\n");
     return 2;
   }
   return 0;

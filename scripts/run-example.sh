@@ -25,8 +25,13 @@ case "$example" in
   shear_bands)
     out=$root/results/shear_bands
     "$root/build/bin/periporo" run "$root/examples/shear_bands/shear_bands.xml" -o "$out" --overwrite
-    $py "$root/scripts/plot_histories.py" "$out"
-    $py "$root/scripts/plot_fields.py" "$out" equivalent_plastic_shear_strain displacement_magnitude ;;
+    # the continuum prediction of the same material (acoustic tensor on the biaxial path)
+    "$root/build/bin/shear_bands_study" bifurcation "$out/bifurcation.csv" > "$out/bifurcation.md"
+    $py "$root/scripts/plot_shear_bands.py" "$out/loading_curve.png" "$out/bifurcation.csv" "PD 40 x 80=$out"
+    $py "$root/scripts/plot_fields.py" "$out" equivalent_plastic_shear_strain plastic_volumetric_strain \
+      displacement_magnitude --titles "u_y = 0.1 m,u_y = 0.25 m,u_y = 0.4 m"
+    $py "$root/scripts/plot_fields.py" "$out" second_order_work_objective_normalized --symmetric \
+      --titles "u_y = 0.1 m,u_y = 0.25 m,u_y = 0.4 m" ;;
   *)
     echo "unknown example '$example': tutorial, sainte_monique or shear_bands" >&2
     exit 2 ;;

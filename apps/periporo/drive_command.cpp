@@ -1,5 +1,7 @@
 // `periporo drive FILE`: runs one material along a loading path and writes the stress
-// path as CSV (for calibration, tests and the docs).
+// path as CSV (for calibration, tests and the docs), with the in-plane localisation
+// indicator of every step: the least determinant of the acoustic tensor of the step's
+// tangent and the band inclination it points to (periporo/constitutive/localization.hpp).
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +10,7 @@
 
 #include "apps/periporo/commands.hpp"
 #include "periporo/base/registry.hpp"
+#include "periporo/constitutive/localization.hpp"
 #include "periporo/plugin/plugin_loader.hpp"
 #include "periporo/scene/material_point_file.hpp"
 
@@ -22,10 +25,11 @@ void write_header(std::ostream& out, const ConstitutiveModel& model) {
   for (const char* c : {"xx", "yy", "zz", "xy", "yz", "xz"}) out << ",tau_" << c;
   out << ",p,q,log_strain_xx,log_strain_yy,log_strain_zz";
   for (const auto& f : model.output_fields()) out << "," << f.name;
-  out << "\n";
+  out << ",acoustic_determinant,band_angle\n";
 }
 
-void write_row(std::ostream& out, long step, const MaterialPoint& mp) {
+// `before` is the point at the start of the step that led to `mp`.
+void write_row(std::ostream& out, long step, const MaterialPoint& before, const MaterialPoint& mp) {
   const Mat3& F = mp.deformation_gradient();
   const Mat3 tau = mp.kirchhoff_stress();
   out << step;
@@ -38,7 +42,8 @@ void write_row(std::ostream& out, long step, const MaterialPoint& mp) {
   // Log strains along the axes (exact for the coaxial triaxial and biaxial paths).
   for (int k = 0; k < 3; ++k) out << "," << std::log(F.col(k).norm());
   for (double v : mp.outputs()) out << "," << v;
-  out << "\n";
+  const InPlaneLocalization loc = scan_in_plane(nominal_tangent(before, F), F, mp.model().elastic_moduli());
+  out << "," << loc.min_determinant << "," << loc.band_angle_deg << "\n";
 }
 }  // namespace
 
@@ -68,9 +73,13 @@ int drive_command(const RunOptions& options) {
   out << std::setprecision(12);
   MaterialPoint point(*run.material);
   write_header(out, *run.material);
-  write_row(out, 0, point);
+  write_row(out, 0, point, point);
+  MaterialPoint before = point;
   try {
-    run_loading_path(point, run.path, [&](long step, const MaterialPoint& mp) { write_row(out, step, mp); });
+    run_loading_path(point, run.path, [&](long step, const MaterialPoint& mp) {
+      write_row(out, step, before, mp);
+      before = mp;
+    });
   } catch (const RunError& e) {
     std::cerr << "periporo: run failed: " << e.what() << "\n";
     return 1;

@@ -47,8 +47,8 @@ TEST_CASE("example 1: peak near the Mohr-Coulomb estimate and the continuum bifu
   CHECK(r.softening > 0.03);  // and falls after it
   CHECK(r.max_strain > 3 * r.mean_strain);
   // Two mirror-image bands within 3 deg of the continuum inclination (54 deg, between the
-  // Roscoe angle 52.5 and the Coulomb angle 62.5); the resolution study gives 51.2, 51.8
-  // and 53.0 deg at 20 x 40, 40 x 80 and 80 x 160 points.
+  // Roscoe angle 52.5 and the Coulomb angle 62.5); the resolution study gives 49.4, 51.8
+  // and 53.1 deg at 20 x 40, 40 x 80 and 80 x 160 points.
   CHECK(formed.rising.angle_deg == Approx(formed.falling.angle_deg).margin(1.0));
   CHECK(std::abs(formed.rising.angle_deg - angle_at_formation) < 3.0);
   CHECK(angle_at_formation > 52.5);
