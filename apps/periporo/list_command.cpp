@@ -106,10 +106,12 @@ int list_command(bool markdown) {
   markdown_family(out, registry.integrator, "integrator");
   markdown_family(out, registry.boundary, "boundary_conditions/boundary");
   markdown_family(out, registry.output, "outputs/output");
-  out << "## diagnostics\n\nNot written in scenes: a diagnostic is created when an output "
-         "asks for one of its fields (for example `fields=\"second_order_work\"`).\n\n";
+  out << "## diagnostics\n\nA diagnostic is created when an output asks for one of its fields "
+         "(for example `fields=\"second_order_work\"`); `<diagnostics><diagnostic type=\"...\" .../>"
+         "</diagnostics>` sets its parameters (an error if no output asks for its fields).\n\n";
   for (const auto& [name, e] : registry.diagnostic.entries()) {
-    out << "### `" << name << "`\n\n" << e.summary << " *(" << e.origin << ")*\n\n";
+    out << "### `diagnostics/diagnostic type=\"" << name << "\"`\n\n" << e.summary << " *(" << e.origin << ")*\n\n";
+    if (!e.schema.specs().empty()) markdown_table(out, e.schema);
     const auto d = e.create(validate_parameters(e.schema, {}, {"list", 0, ""}, 3));
     for (const auto& f : d->fields()) out << "- `" << f.name << "`: " << cell(f.doc) << "\n";
     out << "\n";

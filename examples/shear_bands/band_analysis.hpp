@@ -33,8 +33,10 @@ struct Report {
   double softening = 0;  // (peak - final) / peak
   double max_strain = 0, mean_strain = 0;
   Band rising, falling;  // band through bottom-left/top-right, and top-left/bottom-right
-  double w2_band = 0, w2_outside = 0;  // mean second-order work (the field given) in and outside bands
-  double w2_negative_fraction_band = 0;  // fraction of band points with W2 < 0
+  // Mean second-order work (the field given) on the band arms and outside the bands, and
+  // the fraction of band-arm points where it is negative.
+  double w2_band = 0, w2_outside = 0;
+  double w2_negative_fraction_band = 0;
 };
 
 // Values of a material output field (NaN for points of other materials).
@@ -153,7 +155,12 @@ inline Report analyse(const Model& m, const std::vector<LoadPoint>& curve, doubl
     const Eigen::Vector2d x(m.position[2 * i], m.position[2 * i + 1]);
     const Eigen::Vector2d d = x - centre;
     const bool in_band = strain[i] >= threshold;
-    if (second_order_work) {
+    // Arms of the X only: away from the crossing and from the platens (where the bands
+    // bend into the rough contact). The second-order work is counted on the arms too:
+    // the crossing is compressed by both bands.
+    const double Y = m.reference_position[2 * i + 1];
+    const bool on_arm = d.norm() >= 0.2 * width && Y >= 0.1 * height && Y <= 0.9 * height;
+    if (second_order_work && (on_arm || !in_band)) {
       const double w2 = (*second_order_work)[i];
       if (in_band) {
         w2_in += w2;
@@ -164,10 +171,7 @@ inline Report analyse(const Model& m, const std::vector<LoadPoint>& curve, doubl
         ++n_out;
       }
     }
-    // Arms of the X only: away from the crossing and from the platens (where the bands
-    // bend into the rough contact).
-    const double Y = m.reference_position[2 * i + 1];
-    if (d.norm() < 0.2 * width || Y < 0.1 * height || Y > 0.9 * height) continue;
+    if (!on_arm) continue;
     (d.x() * d.y() > 0 ? rising : falling).push_back(d);
     (d.x() * d.y() > 0 ? w_rising : w_falling).push_back(strain[i]);
   }

@@ -66,6 +66,11 @@
     <boundary type="pressure" region="right_side" pressure="1e5" normal="1 0"/>
   </boundary_conditions>
 
+  <!-- Second-order work from increments over 1/16 s, about one period of the specimen's
+       axial vibration (P-wave speed 65 m/s, twice the 2 m height: 16 Hz), which the
+       increments of a single step carry and which hides the sign in the bands. -->
+  <diagnostics><diagnostic type="second_order_work" interval="0.0625"/></diagnostics>
+
   <outputs>
     <!-- snapshots at platen displacements 0.1, 0.25 and 0.4 m -->
     <output type="vtk" at="0.275 0.65 1.025"

@@ -19,15 +19,22 @@ namespace {
 
 class SecondOrderWork final : public Diagnostic {
  public:
-  explicit SecondOrderWork(const Parameters&) {}
-  static ParameterSchema schema() { return {}; }
+  explicit SecondOrderWork(const Parameters& p) : interval_(p.real("interval")) {}
+  static ParameterSchema schema() {
+    ParameterSchema s;
+    s.real("interval", "s", "Time over which the increments dP, dF, dY are taken (0: the last step); "
+                            "they span between 1/2 and 3/2 of it.")
+        .default_value("0")
+        .non_negative();
+    return s;
+  }
   static const char* summary() {
     return "Second-order work dP:dF (local), its normalised form, the nonlocal bond form, "
            "its stabilisation part, and the objective form dtau^J:d; fields second_order_work*.";
   }
 
   std::vector<StateVariable> fields() const override {
-    return {{"second_order_work", 1, "local dP:dF / dt^2 over the last step (Pa/s^2)"},
+    return {{"second_order_work", 1, "local dP:dF / dt^2 over the last step or the interval (Pa/s^2)"},
             {"second_order_work_normalized", 1, "dP:dF / (|dP| |dF|), in [-1, 1]"},
             {"second_order_work_nonlocal", 1, "sum_j dT.dY beta V / dt^2: local plus stabilisation part"},
             {"second_order_work_stabilization", 1, "G sum_j w |dz|^2 / dt^2, the stabilisation part (>= 0)"},
@@ -39,16 +46,20 @@ class SecondOrderWork final : public Diagnostic {
     for (const auto& f : fields()) m.extra_fields[f.name] = {1, std::vector<double>(m.point_count(), 0.0), f.doc};
   }
 
+  // Keeps the state at the start of the latest interval (`newer_`) and of the one before.
   void before_step(const Model& m) override {
-    P_old_ = m.piola_stress;
-    F_old_ = m.deformation_gradient;
-    x_old_ = m.position;
-    t_old_ = m.time;
+    if (!newer_.P.empty() && m.time - newer_.time < interval_) return;
+    std::swap(older_, newer_);
+    newer_.P = m.piola_stress;  // into the storage of the discarded snapshot: no allocation
+    newer_.F = m.deformation_gradient;
+    newer_.x = m.position;
+    newer_.time = m.time;
   }
 
   void update(Model& m) override {
-    if (P_old_.empty() || m.time <= t_old_) return;  // no step taken yet
-    const double dt2 = (m.time - t_old_) * (m.time - t_old_);
+    if (newer_.P.empty() || m.time <= newer_.time) return;  // no step taken yet
+    const Snapshot& start = (m.time - newer_.time < 0.5 * interval_ && !older_.P.empty()) ? older_ : newer_;
+    const double dt2 = (m.time - start.time) * (m.time - start.time);
     auto& local = m.extra_fields.at("second_order_work").values;
     auto& normalized = m.extra_fields.at("second_order_work_normalized").values;
     auto& nonlocal = m.extra_fields.at("second_order_work_nonlocal").values;
@@ -57,16 +68,17 @@ class SecondOrderWork final : public Diagnostic {
     auto& objective_normalized = m.extra_fields.at("second_order_work_objective_normalized").values;
     parallel_for_chunks(m.point_count(), [&](Size begin, Size end) {
       for (Size i = begin; i < end; ++i) {
-        const Mat3 dP = m.piola_stress[i] - P_old_[i];
-        const Mat3 dF = m.deformation_gradient[i] - F_old_[i];
+        const Mat3 dP = m.piola_stress[i] - start.P[i];
+        const Mat3 dF = m.deformation_gradient[i] - start.F[i];
         const double w2 = (dP.array() * dF.array()).sum();
         const double norms = dP.norm() * dF.norm();
-        const double stab = m.dimension == 2 ? stabilization_part<2>(m, i, dF) : stabilization_part<3>(m, i, dF);
+        const double stab = m.dimension == 2 ? stabilization_part<2>(m, i, dF, start.x)
+                                             : stabilization_part<3>(m, i, dF, start.x);
         local[i] = w2 / dt2;
         normalized[i] = norms > 0 ? w2 / norms : 0.0;
         stabilization[i] = stab / dt2;
         nonlocal[i] = (w2 + stab) / dt2;
-        const Jaumann o = jaumann_work(P_old_[i], F_old_[i], m.piola_stress[i], m.deformation_gradient[i]);
+        const Jaumann o = jaumann_work(start.P[i], start.F[i], m.piola_stress[i], m.deformation_gradient[i]);
         objective[i] = o.work / dt2;
         objective_normalized[i] = o.norms > 0 ? o.work / o.norms : 0.0;
       }
@@ -88,14 +100,14 @@ class SecondOrderWork final : public Diagnostic {
     return {(dtau.array() * d.array()).sum(), dtau.norm() * d.norm()};
   }
 
-  // G_i sum_j w_ij |dz_ij|^2 with dz = dY - dF xi.
+  // G_i sum_j w_ij |dz_ij|^2 with dz = dY - dF xi, dY from the positions x_old.
   template <int D>
-  double stabilization_part(const Model& m, Size i, const Mat3& dF3) const {
+  double stabilization_part(const Model& m, Size i, const Mat3& dF3, const std::vector<double>& x_old) const {
     if (m.stabilization_modulus[i] == 0.0) return 0.0;
     const Mat<D> dF = dF3.topLeftCorner<D, D>();
     const double* X = m.reference_position.data();
     const double* x = m.position.data();
-    const double* x0 = x_old_.data();
+    const double* x0 = x_old.data();
     double sum = 0;
     for (Size b = m.bonds.offset[i]; b < m.bonds.offset[i + 1]; ++b) {
       const Index j = m.bonds.neighbor[b];
@@ -106,9 +118,13 @@ class SecondOrderWork final : public Diagnostic {
     return m.stabilization_modulus[i] * sum;
   }
 
-  std::vector<Mat3> P_old_, F_old_;
-  std::vector<double> x_old_;
-  double t_old_ = 0;
+  struct Snapshot {
+    std::vector<Mat3> P, F;
+    std::vector<double> x;
+    double time = 0;
+  };
+  double interval_;
+  Snapshot older_, newer_;
 };
 
 const BuiltinRegistration registration([](Registry& r) {

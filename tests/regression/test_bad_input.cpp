@@ -203,3 +203,22 @@ TEST_CASE("frictional plane: zero normal, negative friction") {
   CHECK_THAT(with("normal=\"0 0\" friction=\"0.3\""), Contains("'normal'") && Contains("zero vector"));
   CHECK_THAT(with("normal=\"0 1\" friction=\"-0.3\""), Contains("'friction'") && Contains("out of range"));
 }
+
+TEST_CASE("diagnostics: configured without an output that asks, a typo, twice") {
+  const std::string asks = "<outputs><output type=\"vtk\" fields=\"second_order_work\"/></outputs>\n";
+  const std::string config = "<diagnostics><diagnostic type=\"second_order_work\" interval=\"0.01\"/></diagnostics>\n";
+  CHECK(error_of(testing::block_scene(2, {}, asks + config)) == "(no error)");
+  CHECK_THAT(error_of(testing::block_scene(2, {}, config)),
+             Contains("test.xml:10: <diagnostic>") &&
+                 Contains("'second_order_work' is configured but no output asks for one of its fields") &&
+                 Contains("second_order_work_objective"));
+  CHECK_THAT(error_of(testing::block_scene(2, {}, asks + replaced(config, "interval=", "intervall="))),
+             Contains("test.xml:11: <diagnostic>") && Contains("unknown attribute 'intervall'") &&
+                 Contains("did you mean 'interval'?"));
+  CHECK_THAT(error_of(testing::block_scene(2, {}, asks + replaced(config, "type=\"second_order_work\"",
+                                                                    "type=\"second_order_wrok\""))),
+             Contains("test.xml:11: <diagnostic>") && Contains("second_order_wrok"));
+  CHECK_THAT(error_of(testing::block_scene(2, {}, asks + replaced(config, "</diagnostics>",
+                                                                    "<diagnostic type=\"second_order_work\"/></diagnostics>"))),
+             Contains("test.xml:11: <diagnostic>") && Contains("configured twice"));
+}

@@ -4,7 +4,7 @@
 // analysis of the same material on the biaxial path (acoustic tensor, bifurcation.hpp),
 // which says when a band can first form and at what inclination. See
 // docs/examples/shear_bands.md for the full comparison, including what it does not
-// reproduce (negative second-order work in the bands).
+// reproduce.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -53,4 +53,13 @@ TEST_CASE("example 1: peak near the Mohr-Coulomb estimate and the continuum bifu
   CHECK(std::abs(formed.rising.angle_deg - angle_at_formation) < 3.0);
   CHECK(angle_at_formation > 52.5);
   CHECK(angle_at_formation < 62.5);
+  // Second-order work at the end, objective form over 1/16 s (the scene's diagnostics):
+  // negative on the band arms at most points and on average, positive outside. At this
+  // resolution only: at 80 x 160 the band cores turn slightly positive
+  // (docs/examples/shear_bands.md).
+  INFO("W2 band arms " << r.w2_band << ", outside " << r.w2_outside << " Pa/s^2; negative at "
+                       << 100 * r.w2_negative_fraction_band << " % of band-arm points");
+  CHECK(r.w2_band < 0);
+  CHECK(r.w2_outside > 0);
+  CHECK(r.w2_negative_fraction_band > 0.6);
 }

@@ -152,3 +152,41 @@ TEST_CASE("objective second-order work: zero for a rigid rotation of a stressed 
   const double expected = (K * tr * tr + 2 * G * (e3 - tr / 3 * Mat3::Identity()).squaredNorm()) / (dt * dt);
   for (Size i = 0; i < m.point_count(); i += 7) CHECK(objective[i] == Approx(expected).epsilon(1e-4));
 }
+
+TEST_CASE("second-order work over an interval: the increments start at the snapshot 1/2 to 3/2 interval back") {
+  // A strain that oscillates in time, so that the value depends on where the increment
+  // starts: eps(t) = e sin(omega t). Snapshots every 4 steps (interval 4 dt).
+  testing::Environment env;
+  const char* extra =
+      "<outputs><output type=\"vtk\" fields=\"second_order_work_objective\"/></outputs>\n"
+      "<diagnostics><diagnostic type=\"second_order_work\" interval=\"4e-3\"/></diagnostics>\n";
+  Scene scene = env.build(testing::block_scene(2, {{"upper", "1 1"}}, extra));
+  Simulation& sim = *scene.simulation;
+  Model& m = sim.model;
+  auto& diagnostic = *sim.diagnostics.front();
+  const auto& objective = m.extra_fields.at("second_order_work_objective").values;
+  const double dt = 1e-3, omega = 300, K = 1e6, G = 6e5;
+  Eigen::Matrix2d e;
+  e << 2e-6, 1e-6, 1e-6, -3e-6;
+  auto strain_at = [&](double t) { return Eigen::Matrix2d(e * std::sin(omega * t)); };
+  // e:D:e in plane strain for a 2D strain increment.
+  auto work = [&](const Eigen::Matrix2d& d) {
+    const Mat3 d3 = (Mat3() << d(0, 0), d(0, 1), 0, d(1, 0), d(1, 1), 0, 0, 0, 0).finished();
+    const double tr = d.trace();
+    return K * tr * tr + 2 * G * (d3 - tr / 3 * Mat3::Identity()).squaredNorm();
+  };
+  m.time = 0;
+  for (int n = 0; n < 11; ++n) {  // steps to t = 11 dt
+    place_affine(m, Eigen::Matrix2d::Identity() + strain_at(m.time));
+    diagnostic.before_step(m);  // snapshots at t = 0, 4 dt, 8 dt
+    m.time = (n + 1) * dt;
+  }
+  place_affine(m, Eigen::Matrix2d::Identity() + strain_at(m.time));
+  diagnostic.update(m);
+  // At 11 dt the newest snapshot (8 dt) is 3 dt back, not less than half the interval.
+  const double start = 8 * dt, span = m.time - start;
+  const double expected = work(strain_at(m.time) - strain_at(start)) / (span * span);
+  const double one_step = work(strain_at(m.time) - strain_at(m.time - dt)) / (dt * dt);
+  REQUIRE(std::abs(expected - one_step) > 0.1 * std::abs(one_step));  // the choice matters
+  for (Size i = 0; i < m.point_count(); i += 7) CHECK(objective[i] == Approx(expected).epsilon(1e-3));
+}

@@ -80,7 +80,7 @@ class SceneReader : private ElementReader {
     expect_children(root, {"plugins", "discretization", "influence", "neighbor_search",
                            "stabilization", "materials", "bodies", "regions", "integrator",
                            "boundary_conditions", "outputs", "checkpoint", "initial_stress", "bond_failure",
-                           "parameters", "stages", "events"});
+                           "parameters", "stages", "events", "diagnostics"});
     const Parameters p = params(root, scene_schema::root());
     dimension_ = static_cast<int>(p.integer("dimension"));
     title_ = p.has("title") ? p.string("title") : "";
@@ -469,13 +469,13 @@ class SceneReader : private ElementReader {
   }
 
   void read_outputs(Simulation& sim) {
-    const auto section = doc_.root().child("outputs");
-    if (!section) return;
-    expect_children(section, {"output"});
-    for (const auto& n : section.children("output")) {
-      Parameters p;
-      auto out = create(registry_.output, n, &p);
-      sim.outputs.push_back({n.attribute("type").value(), std::move(out), Schedule::from(p)});
+    if (const auto section = doc_.root().child("outputs")) {
+      expect_children(section, {"output"});
+      for (const auto& n : section.children("output")) {
+        Parameters p;
+        auto out = create(registry_.output, n, &p);
+        sim.outputs.push_back({n.attribute("type").value(), std::move(out), Schedule::from(p)});
+      }
     }
     create_requested_diagnostics(sim);
     const SetupContext context(sim.model, regions_);
@@ -494,17 +494,40 @@ class SceneReader : private ElementReader {
       p.fail("file", "must be a plain file name (it is written inside the output folder)");
   }
 
-  // A diagnostic exists only if an output asks for one of its fields.
+  // A diagnostic exists only if an output asks for one of its fields; <diagnostics> sets
+  // the parameters of those that do (configuring one nobody asks for is an error: it
+  // would do nothing).
   void create_requested_diagnostics(Simulation& sim) {
     std::vector<std::string> requested;
     for (const auto& o : sim.outputs)
       for (const auto& f : o.output->requested_fields()) requested.push_back(f);
+    std::map<std::string, pugi::xml_node> configured;
+    if (const auto section = doc_.root().child("diagnostics")) {
+      expect_children(section, {"diagnostic"});
+      for (const auto& n : section.children("diagnostic")) {
+        create(registry_.diagnostic, n);  // validates the type and the attributes
+        if (!configured.emplace(n.attribute("type").value(), n).second)
+          throw InputError(where(n), std::string("diagnostic '") + n.attribute("type").value() +
+                                         "' is configured twice");
+      }
+    }
     for (const auto& [type, entry] : registry_.diagnostic.entries()) {
-      auto diagnostic = entry.create(validate_parameters(entry.schema, {}, where(doc_.root()), dimension_));
+      const auto it = configured.find(type);
+      auto diagnostic = it != configured.end() ? create(registry_.diagnostic, it->second)
+                                               : create_default(registry_.diagnostic, type);
+      std::vector<std::string> names;
       bool wanted = false;
-      for (const auto& f : diagnostic->fields())
+      for (const auto& f : diagnostic->fields()) {
+        names.push_back(f.name);
         wanted = wanted || std::find(requested.begin(), requested.end(), f.name) != requested.end();
-      if (!wanted) continue;
+      }
+      if (!wanted) {
+        if (it != configured.end())
+          throw InputError(where(it->second), "diagnostic '" + type +
+                                                  "' is configured but no output asks for one of its fields (" +
+                                                  join_names(names) + ")");
+        continue;
+      }
       diagnostic->bind(sim.model);
       sim.diagnostics.push_back(std::move(diagnostic));
     }
