@@ -22,16 +22,17 @@ namespace {
 
 void print_header() {
   std::printf("| dx (m) | points | C_s | peak (kN/m) | u at peak (m) | final (kN/m) | drop | max/mean eps_p |"
-              " band angles (deg) | at u = 0.25 m | band widths (m) | W2 band / outside (MPa/s^2) | W2<0 in band | wall (s) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              " band angles (deg) | at u = 0.25 m | in the reference | band widths (m) | W2 band / outside (MPa/s^2) | W2<0 in band | wall (s) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
 }
 
 void print_row(const shear_bands::RunResult& res) {
   const auto& r = res.report;
-  std::printf("| %.4g | %zu | %.3g | %.1f | %.3f | %.1f | %.1f %% | %.1f | %.1f / %.1f | %.1f / %.1f | %.3f / %.3f | %.3g / %.3g | %.0f %% | %.1f |\n",
+  std::printf("| %.4g | %zu | %.3g | %.1f | %.3f | %.1f | %.1f %% | %.1f | %.1f / %.1f | %.1f / %.1f | %.1f / %.1f | %.3f / %.3f | %.3g / %.3g | %.0f %% | %.1f |\n",
               res.spacing, res.points, res.stabilization, r.peak_force / 1e3, r.peak_displacement,
               r.final_force / 1e3, 100 * r.softening, r.max_strain / r.mean_strain, r.rising.angle_deg,
-              r.falling.angle_deg, res.formation.rising.angle_deg, res.formation.falling.angle_deg, r.rising.width, r.falling.width, r.w2_band / 1e6, r.w2_outside / 1e6,
+              r.falling.angle_deg, res.formation.rising.angle_deg, res.formation.falling.angle_deg, r.rising_reference.angle_deg,
+              r.falling_reference.angle_deg, r.rising.width, r.falling.width, r.w2_band / 1e6, r.w2_outside / 1e6,
               100 * r.w2_negative_fraction_band, res.wall_seconds);
   std::fflush(stdout);
 }
@@ -72,9 +73,14 @@ void print_bifurcation(const char* csv) {
   }
   std::printf("\npeak axial stress on the path: %.1f kPa\n", peak / 1e3);
   if (const auto* b = shear_bands::first_bifurcation(samples))
-    std::printf("first loss of ellipticity: axial log strain %.4f (platen u = %.4f m), axial stress %.1f kPa, band %.2f deg\n",
+    std::printf("first loss of ellipticity: axial log strain %.4f (platen u = %.4f m), axial stress %.1f kPa, band %.2f deg"
+                " (%.2f deg in the reference configuration)\n",
                 b->axial_log_strain, height * (1 - std::exp(b->axial_log_strain)), b->axial_stress / 1e3,
-                b->band_angle_deg);
+                b->band_angle_deg, b->reference_band_angle_deg);
+  if (const auto* b = shear_bands::first_bifurcation(samples))
+    std::printf("Roscoe 52.5, Arthur 57.5 and Coulomb 62.5 deg at the onset are %.1f, %.1f and %.1f deg in the reference "
+                "configuration\n", shear_bands::to_reference_inclination(*b, 52.5),
+                shear_bands::to_reference_inclination(*b, 57.5), shear_bands::to_reference_inclination(*b, 62.5));
   else
     std::printf("the acoustic tensor stays positive definite along the path\n");
 }

@@ -33,6 +33,9 @@ struct Report {
   double softening = 0;  // (peak - final) / peak
   double max_strain = 0, mean_strain = 0;
   Band rising, falling;  // band through bottom-left/top-right, and top-left/bottom-right
+  // The same bands in the reference configuration: a band is a material line, so this
+  // inclination does not turn as the specimen shortens and widens.
+  Band rising_reference, falling_reference;
   // Mean second-order work (the field given) on the band arms and outside the bands, and
   // the fraction of band-arm points where it is negative.
   double w2_band = 0, w2_outside = 0;
@@ -146,8 +149,8 @@ inline Report analyse(const Model& m, const std::vector<LoadPoint>& curve, doubl
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   for (Size i : specimen) centre += Eigen::Vector2d(m.position[2 * i], m.position[2 * i + 1]);
   centre /= double(specimen.size());
-  std::vector<Eigen::Vector2d> rising, falling;
-  std::vector<double> w_rising, w_falling;
+  std::vector<Eigen::Vector2d> rising, falling, rising_reference, falling_reference;
+  std::vector<double> w_rising, w_falling, w_rising_reference, w_falling_reference;
   const double spacing = m.spacing;
   double w2_in = 0, w2_out = 0;
   Size n_in = 0, n_out = 0, negative_in = 0;
@@ -174,7 +177,12 @@ inline Report analyse(const Model& m, const std::vector<LoadPoint>& curve, doubl
     if (!on_arm) continue;
     (d.x() * d.y() > 0 ? rising : falling).push_back(d);
     (d.x() * d.y() > 0 ? w_rising : w_falling).push_back(strain[i]);
+    const Eigen::Vector2d D(m.reference_position[2 * i] - 0.5 * width, Y - 0.5 * height);
+    (D.x() * D.y() > 0 ? rising_reference : falling_reference).push_back(D);
+    (D.x() * D.y() > 0 ? w_rising_reference : w_falling_reference).push_back(strain[i]);
   }
+  r.rising_reference = fit_band(rising_reference, w_rising_reference, +1, spacing);
+  r.falling_reference = fit_band(falling_reference, w_falling_reference, -1, spacing);
   r.rising = fit_band(rising, w_rising, +1, spacing);
   r.falling = fit_band(falling, w_falling, -1, spacing);
   if (n_in) {

@@ -19,9 +19,11 @@ namespace periporo::shear_bands {
 
 struct BiaxialSample {
   double axial_log_strain = 0;  // compression negative
+  double lateral_log_strain = 0;
   double axial_stress = 0;      // -tau_axial (Pa, compression positive)
   double min_determinant = 0;   // normalised min det Q (scan_in_plane)
   double band_angle_deg = 0;    // from the confining (minor principal stress) axis, current configuration
+  double reference_band_angle_deg = 0;  // the same in the reference configuration
   double band_mode_second_order_work = 0;  // min_band_mode_second_order_work
 
 };
@@ -62,10 +64,20 @@ inline std::vector<BiaxialSample> biaxial_localization(const ConstitutiveModel& 
     point.mixed_step({false, true, false}, Vec3(axial, -confinement, 0.0));
     const NominalTangent A = nominal_tangent(before, point.deformation_gradient());
     const InPlaneLocalization loc = scan_in_plane(A, point.deformation_gradient(), material.elastic_moduli());
-    samples.push_back({axial, -point.kirchhoff_stress()(0, 0), loc.min_determinant,
-                       90.0 - std::abs(loc.band_angle_deg), min_band_mode_second_order_work(A, material.elastic_moduli().shear)});
+    samples.push_back({axial, std::log(point.deformation_gradient()(1, 1)), -point.kirchhoff_stress()(0, 0),
+                       loc.min_determinant,
+                       90.0 - std::abs(loc.band_angle_deg), 90.0 - std::abs(loc.reference_band_angle_deg),
+                       min_band_mode_second_order_work(A, material.elastic_moduli().shear)});
   }
   return samples;
+}
+
+// An inclination theta from the confining axis in the current configuration of sample
+// `s`, carried back to the reference configuration by its homogeneous stretches:
+// tan theta_0 = tan theta lambda_lateral / lambda_axial.
+inline double to_reference_inclination(const BiaxialSample& s, double theta_deg) {
+  const double degree = std::numbers::pi / 180.0;
+  return std::atan(std::tan(theta_deg * degree) * std::exp(s.lateral_log_strain - s.axial_log_strain)) / degree;
 }
 
 // The first sample at which a band can form, if any.

@@ -55,11 +55,15 @@ InPlaneLocalization scan_in_plane(const NominalTangent& A, const Mat3& F, const 
   const double normal_deg = std::fmod(angle / degree + 360.0, 180.0);
   out.normal_angle_deg = normal_deg;
   // The band is the material line normal to N; F carries it to the current configuration.
-  const Vec3 along = F * Vec3(-std::sin(normal_deg * degree), std::cos(normal_deg * degree), 0.0);
-  double band = std::atan2(along.y(), along.x()) / degree;
-  if (band > 90.0) band -= 180.0;
-  if (band <= -90.0) band += 180.0;
-  out.band_angle_deg = band;
+  const Vec3 reference(-std::sin(normal_deg * degree), std::cos(normal_deg * degree), 0.0);
+  auto inclination = [&](const Vec3& along) {
+    double band = std::atan2(along.y(), along.x()) / degree;
+    if (band > 90.0) band -= 180.0;
+    if (band <= -90.0) band += 180.0;
+    return band;
+  };
+  out.band_angle_deg = inclination(F * reference);
+  out.reference_band_angle_deg = inclination(reference);
   return out;
 }
 

@@ -32,6 +32,8 @@ struct InPlaneLocalization {
   // Inclination of the band (the material line normal to N, mapped by F) from the x axis
   // in the current configuration, in (-90, 90].
   double band_angle_deg = 0;
+  // The same band in the reference configuration (the line normal to N), from the x axis.
+  double reference_band_angle_deg = 0;
 };
 
 // Scans the in-plane normals in steps of `step_deg` and refines the minimum.
