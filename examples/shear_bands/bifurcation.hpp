@@ -34,12 +34,7 @@ struct BiaxialSample {
 inline double min_band_mode_second_order_work(const NominalTangent& A, double shear_modulus) {
   double best = std::numeric_limits<double>::infinity();
   for (double a = 0; a < std::numbers::pi; a += std::numbers::pi / 720) {
-    const double N[2] = {std::cos(a), std::sin(a)};
-    Eigen::Matrix2d Q = Eigen::Matrix2d::Zero();
-    for (int i = 0; i < 2; ++i)
-      for (int k = 0; k < 2; ++k)
-        for (int J = 0; J < 2; ++J)
-          for (int L = 0; L < 2; ++L) Q(i, k) += N[J] * A(3 * i + J, 3 * k + L) * N[L];
+    const Eigen::Matrix2d Q = acoustic_tensor(A, a);
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(0.5 * (Q + Q.transpose()), Eigen::EigenvaluesOnly);
     best = std::min(best, eig.eigenvalues()[0]);
   }

@@ -20,14 +20,18 @@ NominalTangent nominal_tangent(const MaterialPoint& before, const Mat3& F_new, d
   return A;
 }
 
-double acoustic_determinant(const NominalTangent& A, double normal_angle) {
+Eigen::Matrix2d acoustic_tensor(const NominalTangent& A, double normal_angle) {
   const double N[2] = {std::cos(normal_angle), std::sin(normal_angle)};
   Eigen::Matrix2d Q = Eigen::Matrix2d::Zero();
   for (int i = 0; i < 2; ++i)
     for (int k = 0; k < 2; ++k)
       for (int J = 0; J < 2; ++J)
         for (int L = 0; L < 2; ++L) Q(i, k) += N[J] * A(3 * i + J, 3 * k + L) * N[L];
-  return Q.determinant();
+  return Q;
+}
+
+double acoustic_determinant(const NominalTangent& A, double normal_angle) {
+  return acoustic_tensor(A, normal_angle).determinant();
 }
 
 InPlaneLocalization scan_in_plane(const NominalTangent& A, const Mat3& F, const ElasticModuli& elastic,

@@ -21,7 +21,9 @@ using NominalTangent = Eigen::Matrix<double, 9, 9>;
 NominalTangent nominal_tangent(const MaterialPoint& before, const Mat3& F_new, double dt = 1.0,
                                double perturbation = 1e-7);
 
-// Determinant of the in-plane (x, y) acoustic tensor for the reference normal N = (cos a, sin a).
+// The in-plane (x, y) acoustic tensor Q_ik = N_J A_iJkL N_L for the reference normal
+// N = (cos a, sin a), and its determinant.
+Eigen::Matrix2d acoustic_tensor(const NominalTangent& A, double normal_angle);
 double acoustic_determinant(const NominalTangent& A, double normal_angle);
 
 struct InPlaneLocalization {
