@@ -13,7 +13,6 @@
 #include <string>
 
 #include "examples/shear_bands/band_analysis.hpp"
-#include "examples/shear_bands/bifurcation.hpp"
 #include "examples/shear_bands/run_example.hpp"
 
 using namespace periporo;
@@ -42,20 +41,13 @@ void print_row(const shear_bands::RunResult& res) {
 // With `csv`, also writes every sample with the homogeneous specimen's platen force
 // tau_axial / lambda_axial x 1 m (the Cauchy stress on the current width), for plotting.
 void print_bifurcation(const char* csv) {
-  Registry registry = Registry::with_builtins();
-  PluginLoader plugins({PERIPORO_TEST_PLUGIN_DIR});
-  Scene scene = build_scene_from_file(std::filesystem::path(PERIPORO_SOURCE_DIR) / "examples/shear_bands/shear_bands.xml",
-                                      registry, plugins, SceneOptions{});
-  const ConstitutiveModel& material = *scene.simulation->model.materials.front().model;
-  const auto samples = shear_bands::biaxial_localization(material, 1e5, -0.2, 2000);
-  const double height = 2.0;
+  const auto samples = shear_bands::scene_biaxial_localization(2000);
   std::printf("| axial log strain | platen u for a 2 m specimen (m) | axial stress (kPa) | min det Q / (M G) | band angle (deg) | band-mode W2 / G |\n");
   std::printf("|---|---|---|---|---|---|\n");
   for (std::size_t k = 0; k < samples.size(); k += samples.size() / 40) {
     const auto& s = samples[k];
-    std::printf("| %.4f | %.4f | %.1f | %.4f | %.2f | %.4f |\n", s.axial_log_strain,
-                height * (1 - std::exp(s.axial_log_strain)), s.axial_stress / 1e3, s.min_determinant, s.band_angle_deg,
-                s.band_mode_second_order_work);
+    std::printf("| %.4f | %.4f | %.1f | %.4f | %.2f | %.4f |\n", s.axial_log_strain, shear_bands::platen_displacement(s),
+                s.axial_stress / 1e3, s.min_determinant, s.band_angle_deg, s.band_mode_second_order_work);
   }
   double peak = 0;
   for (const auto& s : samples) peak = std::max(peak, s.axial_stress);
@@ -67,22 +59,23 @@ void print_bifurcation(const char* csv) {
     }
     std::fprintf(out, "axial_log_strain,platen_displacement,axial_stress,platen_force,acoustic_determinant,band_angle\n");
     for (const auto& s : samples)
-      std::fprintf(out, "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", s.axial_log_strain, height * (1 - std::exp(s.axial_log_strain)),
+      std::fprintf(out, "%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", s.axial_log_strain, shear_bands::platen_displacement(s),
                    s.axial_stress, s.axial_stress / std::exp(s.axial_log_strain), s.min_determinant, s.band_angle_deg);
     std::fclose(out);
   }
   std::printf("\npeak axial stress on the path: %.1f kPa\n", peak / 1e3);
-  if (const auto* b = shear_bands::first_bifurcation(samples))
-    std::printf("first loss of ellipticity: axial log strain %.4f (platen u = %.4f m), axial stress %.1f kPa, band %.2f deg"
-                " (%.2f deg in the reference configuration)\n",
-                b->axial_log_strain, height * (1 - std::exp(b->axial_log_strain)), b->axial_stress / 1e3,
-                b->band_angle_deg, b->reference_band_angle_deg);
-  if (const auto* b = shear_bands::first_bifurcation(samples))
-    std::printf("Roscoe 52.5, Arthur 57.5 and Coulomb 62.5 deg at the onset are %.1f, %.1f and %.1f deg in the reference "
-                "configuration\n", shear_bands::to_reference_inclination(*b, 52.5),
-                shear_bands::to_reference_inclination(*b, 57.5), shear_bands::to_reference_inclination(*b, 62.5));
-  else
+  const auto* b = shear_bands::first_bifurcation(samples);
+  if (!b) {
     std::printf("the acoustic tensor stays positive definite along the path\n");
+    return;
+  }
+  std::printf("first loss of ellipticity: axial log strain %.4f (platen u = %.4f m), axial stress %.1f kPa, band %.2f deg"
+              " (%.2f deg in the reference configuration)\n",
+              b->axial_log_strain, shear_bands::platen_displacement(*b), b->axial_stress / 1e3, b->band_angle_deg,
+              shear_bands::to_reference_inclination(*b, b->band_angle_deg));
+  std::printf("Roscoe 52.5, Arthur 57.5 and Coulomb 62.5 deg at the onset are %.1f, %.1f and %.1f deg in the reference "
+              "configuration\n", shear_bands::to_reference_inclination(*b, 52.5),
+              shear_bands::to_reference_inclination(*b, 57.5), shear_bands::to_reference_inclination(*b, 62.5));
 }
 
 }  // namespace

@@ -23,10 +23,13 @@ struct BiaxialSample {
   double axial_stress = 0;      // -tau_axial (Pa, compression positive)
   double min_determinant = 0;   // normalised min det Q (scan_in_plane)
   double band_angle_deg = 0;    // from the confining (minor principal stress) axis, current configuration
-  double reference_band_angle_deg = 0;  // the same in the reference configuration
   double band_mode_second_order_work = 0;  // min_band_mode_second_order_work
-
 };
+
+// Platen displacement of a homogeneous specimen of the given height at this sample.
+inline double platen_displacement(const BiaxialSample& s, double height = 2.0) {
+  return height * (1 - std::exp(s.axial_log_strain));
+}
 
 // Band modes dF = g (x) N have second-order work g . Q(N) g: the least value over
 // unit g and all normals, the smallest eigenvalue of the symmetric part of Q, over G.
@@ -61,8 +64,7 @@ inline std::vector<BiaxialSample> biaxial_localization(const ConstitutiveModel& 
     const InPlaneLocalization loc = scan_in_plane(A, point.deformation_gradient(), material.elastic_moduli());
     samples.push_back({axial, std::log(point.deformation_gradient()(1, 1)), -point.kirchhoff_stress()(0, 0),
                        loc.min_determinant,
-                       90.0 - std::abs(loc.band_angle_deg), 90.0 - std::abs(loc.reference_band_angle_deg),
-                       min_band_mode_second_order_work(A, material.elastic_moduli().shear)});
+                       90.0 - std::abs(loc.band_angle_deg), min_band_mode_second_order_work(A, material.elastic_moduli().shear)});
   }
   return samples;
 }

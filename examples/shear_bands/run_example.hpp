@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "examples/shear_bands/band_analysis.hpp"
+#include "examples/shear_bands/bifurcation.hpp"
 #include "periporo/base/registry.hpp"
 #include "periporo/base/temporary_directory.hpp"
 #include "periporo/plugin/plugin_loader.hpp"
@@ -29,6 +30,16 @@ inline std::string number(double v) {
   s.precision(10);
   s << v;
   return s.str();
+}
+
+// The continuum prediction for the scene's material (bifurcation.hpp): the biaxial path
+// under the scene's 0.1 MPa confinement to an axial log strain of -0.2 in `steps` steps.
+inline std::vector<BiaxialSample> scene_biaxial_localization(long steps) {
+  Registry registry = Registry::with_builtins();
+  PluginLoader plugins({PERIPORO_TEST_PLUGIN_DIR});
+  const Scene scene = build_scene_from_file(
+      std::filesystem::path(PERIPORO_SOURCE_DIR) / "examples/shear_bands/shear_bands.xml", registry, plugins, {});
+  return biaxial_localization(*scene.simulation->model.materials.front().model, 1e5, -0.2, steps);
 }
 
 inline RunResult run_example(double spacing, double stabilization, double end_time, bool analyse_result = true,
@@ -62,12 +73,15 @@ inline RunResult run_example(double spacing, double stabilization, double end_ti
   const TemporaryDirectory scratch("periporo_shear_bands");
   const auto& dir = scratch.path();
   const auto start = std::chrono::steady_clock::now();
+  bool formed = false;
   sim.run(dir, [&](const Progress& p) {
     if (p.step % 25 != 0 && p.step != p.total_steps) return;
     const double u = -m.displacement[2 * top.front() + 1];
     result.curve.push_back({u, -m.reaction_force(top).y()});
-    if (analyse_result && u >= formation_displacement && result.formation.peak_force == 0)
+    if (analyse_result && u >= formation_displacement && !formed) {
       result.formation = analyse(m, result.curve, 1.0, 2.0);
+      formed = true;
+    }
   });
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (analyse_result) {

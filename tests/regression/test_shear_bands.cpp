@@ -9,7 +9,6 @@
 
 #include <cmath>
 
-#include "examples/shear_bands/bifurcation.hpp"
 #include "examples/shear_bands/run_example.hpp"
 
 using namespace periporo;
@@ -21,19 +20,14 @@ TEST_CASE("example 1: peak near the Mohr-Coulomb estimate and the continuum bifu
   const auto& formed = result.formation;  // at u = 0.25 m, just after the bands form
 
   // The continuum prediction, from a single material point of the scene's material.
-  Registry registry = Registry::with_builtins();
-  PluginLoader plugins({PERIPORO_TEST_PLUGIN_DIR});
-  Scene scene = build_scene_from_file(std::filesystem::path(PERIPORO_SOURCE_DIR) / "examples/shear_bands/shear_bands.xml",
-                                      registry, plugins, SceneOptions{});
-  const auto samples = shear_bands::biaxial_localization(*scene.simulation->model.materials.front().model, 1e5,
-                                                         -0.2, 1000);
+  const auto samples = shear_bands::scene_biaxial_localization(1000);
   const auto* onset = shear_bands::first_bifurcation(samples);
   REQUIRE(onset != nullptr);
-  const double u_onset = 2.0 * (1 - std::exp(onset->axial_log_strain));  // 2 m specimen
+  const double u_onset = shear_bands::platen_displacement(*onset);  // 2 m specimen
   // The inclination the continuum gives at u = 0.25 m, where the bands are measured.
   double angle_at_formation = onset->band_angle_deg;
   for (const auto& s : samples)
-    if (2.0 * (1 - std::exp(s.axial_log_strain)) <= 0.25) angle_at_formation = s.band_angle_deg;
+    if (shear_bands::platen_displacement(s) <= 0.25) angle_at_formation = s.band_angle_deg;
 
   const double estimate = shear_bands::mohr_coulomb_peak_stress(1e5, 2e4, 35);  // N per m, 1 m wide
   INFO("peak " << r.peak_force << " N/m at u = " << r.peak_displacement << " m; estimate " << estimate

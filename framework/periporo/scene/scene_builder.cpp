@@ -501,19 +501,23 @@ class SceneReader : private ElementReader {
     std::vector<std::string> requested;
     for (const auto& o : sim.outputs)
       for (const auto& f : o.output->requested_fields()) requested.push_back(f);
-    std::map<std::string, pugi::xml_node> configured;
+    struct Configured {
+      pugi::xml_node node;
+      std::unique_ptr<Diagnostic> diagnostic;
+    };
+    std::map<std::string, Configured> configured;
     if (const auto section = doc_.root().child("diagnostics")) {
       expect_children(section, {"diagnostic"});
       for (const auto& n : section.children("diagnostic")) {
-        create(registry_.diagnostic, n);  // validates the type and the attributes
-        if (!configured.emplace(n.attribute("type").value(), n).second)
+        auto diagnostic = create(registry_.diagnostic, n);  // validates the type and the attributes
+        if (!configured.emplace(n.attribute("type").value(), Configured{n, std::move(diagnostic)}).second)
           throw InputError(where(n), std::string("diagnostic '") + n.attribute("type").value() +
                                          "' is configured twice");
       }
     }
     for (const auto& [type, entry] : registry_.diagnostic.entries()) {
       const auto it = configured.find(type);
-      auto diagnostic = it != configured.end() ? create(registry_.diagnostic, it->second)
+      auto diagnostic = it != configured.end() ? std::move(it->second.diagnostic)
                                                : create_default(registry_.diagnostic, type);
       std::vector<std::string> names;
       bool wanted = false;
@@ -523,7 +527,7 @@ class SceneReader : private ElementReader {
       }
       if (!wanted) {
         if (it != configured.end())
-          throw InputError(where(it->second), "diagnostic '" + type +
+          throw InputError(where(it->second.node), "diagnostic '" + type +
                                                   "' is configured but no output asks for one of its fields (" +
                                                   join_names(names) + ")");
         continue;
