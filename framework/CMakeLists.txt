@@ -15,10 +15,15 @@ add_library(periporo_core SHARED
   periporo/geometry/shape.cpp
   periporo/geometry/lattice.cpp
   periporo/discretization/bond_families.cpp
+  periporo/discretization/bond_integration.cpp
   periporo/mechanics/shape_tensor.cpp
   periporo/mechanics/bond_failure.cpp
   periporo/mechanics/deformation_gradient.cpp
   periporo/mechanics/force_state.cpp
+  periporo/mechanics/point_correspondence.cpp
+  periporo/mechanics/bond_deformation_gradient.cpp
+  periporo/mechanics/bond_associated_force.cpp
+  periporo/mechanics/bond_associated_correspondence.cpp
   periporo/mechanics/stable_time_step.cpp
   periporo/simulation/initial_stress.cpp
   periporo/simulation/model.cpp

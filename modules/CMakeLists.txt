@@ -2,6 +2,7 @@
 # linked into the program, so each module's static registration always runs.
 add_library(periporo_modules OBJECT
   influence/influence_functions.cpp
+  formulations/correspondence_formulations.cpp
   neighbor/cell_list.cpp
   neighbor/kd_tree.cpp
   integrators/explicit_newmark.cpp

@@ -5,6 +5,7 @@
 
 #include "apps/periporo/commands.hpp"
 #include "periporo/base/registry.hpp"
+#include "periporo/interfaces/correspondence_formulation.hpp"
 #include "periporo/interfaces/diagnostic.hpp"
 #include "periporo/plugin/plugin_loader.hpp"
 #include "periporo/scene/material_point_file.hpp"
@@ -79,6 +80,7 @@ int list_command(bool markdown) {
   }
   std::ostream& out = std::cout;
   if (!markdown) {
+    text_family(out, registry.formulation);
     text_family(out, registry.influence);
     text_family(out, registry.neighbor_search);
     text_family(out, registry.material);
@@ -100,6 +102,7 @@ int list_command(bool markdown) {
          "material-point file: `<material_point>` holds `<plugins>`, one `<material>` and "
          "one `<loading>`.\n\n";
   markdown_table(out, loading_schema());
+  markdown_family(out, registry.formulation, "correspondence");
   markdown_family(out, registry.influence, "influence");
   markdown_family(out, registry.neighbor_search, "neighbor_search");
   markdown_family(out, registry.material, "materials/material");

@@ -47,12 +47,8 @@ inline std::vector<double> material_field(const Model& m, const std::string& nam
   std::vector<double> out(m.point_count(), std::numeric_limits<double>::quiet_NaN());
   for (Size k = 0; k < m.materials.size(); ++k) {
     const auto fields = m.materials[k].model->output_fields();
-    for (std::size_t f = 0; f < fields.size(); ++f) {
-      if (fields[f].name != name) continue;
-      std::vector<double> local(m.materials[k].points.size());
-      m.materials[k].model->evaluate_output(m.material_batch(k), f, local.data());
-      for (Size p = 0; p < local.size(); ++p) out[m.materials[k].points[p]] = local[p];
-    }
+    for (std::size_t f = 0; f < fields.size(); ++f)
+      if (fields[f].name == name) m.material_output(k, f, out);
   }
   return out;
 }

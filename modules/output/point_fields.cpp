@@ -88,13 +88,8 @@ std::vector<PointField> available_point_fields(const Model& model) {
                             out.assign(m.point_count(), std::numeric_limits<double>::quiet_NaN());
                             for (Size k = 0; k < m.materials.size(); ++k) {
                               const auto names = m.materials[k].model->output_fields();
-                              for (std::size_t f = 0; f < names.size(); ++f) {
-                                if (names[f].name != key) continue;
-                                const auto& points = m.materials[k].points;
-                                std::vector<double> local(points.size());
-                                m.materials[k].model->evaluate_output(m.material_batch(k), f, local.data());
-                                for (Size p = 0; p < points.size(); ++p) out[points[p]] = local[p];
-                              }
+                              for (std::size_t f = 0; f < names.size(); ++f)
+                                if (names[f].name == key) m.material_output(k, f, out);
                             }
                           }});
       }

@@ -2,6 +2,7 @@
 
 #include "periporo/interfaces/boundary_condition.hpp"
 #include "periporo/interfaces/constitutive_model.hpp"
+#include "periporo/interfaces/correspondence_formulation.hpp"
 #include "periporo/interfaces/diagnostic.hpp"
 #include "periporo/interfaces/influence_function.hpp"
 #include "periporo/interfaces/integrator.hpp"
@@ -61,7 +62,8 @@ Registry::Registry()
       integrator("integrator", integrator_common_schema()),
       boundary("boundary condition", boundary_common_schema()),
       output("output", output_common_schema()),
-      diagnostic("diagnostic") {}
+      diagnostic("diagnostic"),
+      formulation("correspondence formulation") {}
 
 void Registry::set_origin(const std::string& origin) {
   influence.set_origin(origin);
@@ -71,6 +73,7 @@ void Registry::set_origin(const std::string& origin) {
   boundary.set_origin(origin);
   output.set_origin(origin);
   diagnostic.set_origin(origin);
+  formulation.set_origin(origin);
 }
 
 namespace {

@@ -20,6 +20,7 @@ class Integrator;
 class BoundaryCondition;
 class Output;
 class Diagnostic;
+class CorrespondenceFormulation;
 
 template <class Base>
 class Factory {
@@ -99,6 +100,7 @@ struct Registry {
   Factory<BoundaryCondition> boundary;
   Factory<Output> output;
   Factory<Diagnostic> diagnostic;
+  Factory<CorrespondenceFormulation> formulation;
 
   void set_origin(const std::string& origin);
 

@@ -99,6 +99,15 @@ void for_each_array(Model& m, Visit&& visit) {
     auto [data, n] = tensors(*field);
     visit(name, data, n);
   }
+  if (m.on_bonds()) {
+    auto& b = m.bond_integration;
+    for (auto [name, field] : {std::pair<const char*, std::vector<Mat3>*>{"bond_deformation_gradient", &b.deformation_gradient},
+                               {"previous_bond_deformation_gradient", &b.previous_deformation_gradient},
+                               {"bond_piola_stress", &b.piola_stress}}) {
+      auto [data, n] = tensors(*field);
+      visit(name, data, n);
+    }
+  }
   for (std::size_t k = 0; k < m.materials.size(); ++k)
     visit("material_state_" + std::to_string(k), m.materials[k].state.data(), m.materials[k].state.size());
   if (m.bond_failure.critical_stretch > 0) visit("bond_weight", m.bonds.weight.data(), m.bonds.weight.size());
@@ -161,6 +170,7 @@ void restore_checkpoint(Simulation& simulation, const fs::path& file) {
     mark_detached_points(m);
     m.broken_bonds = 0;
     for (double w : m.bonds.weight) m.broken_bonds += w == 0.0 ? 1 : 0;
+    m.formulation->bonds_changed(m);  // weights derived from the restored bonds
   }
   m.step = info.step;
   m.time = info.time;

@@ -53,6 +53,7 @@ class SceneReader : private ElementReader {
     build_bonds(m);
     read_regions(m);
     read_boundaries(m);
+    read_correspondence(m);
     m.prepare();
     read_initial_stress(m);
     read_integrator(*sim);
@@ -78,7 +79,7 @@ class SceneReader : private ElementReader {
       throw InputError(where(root), "the root element must be <periporo>, not <" +
                                         std::string(root.name()) + ">");
     expect_children(root, {"plugins", "discretization", "influence", "neighbor_search",
-                           "stabilization", "materials", "bodies", "regions", "integrator",
+                           "correspondence", "stabilization", "materials", "bodies", "regions", "integrator",
                            "boundary_conditions", "outputs", "checkpoint", "initial_stress", "bond_failure",
                            "parameters", "stages", "events", "diagnostics"});
     const Parameters p = params(root, scene_schema::root());
@@ -107,6 +108,19 @@ class SceneReader : private ElementReader {
       expect_children(failure, {});
       m.bond_failure.critical_stretch = params(failure, scene_schema::bond_failure()).real("critical_stretch");
     }
+  }
+
+  // <correspondence type="point|bond_associated"> (point when absent).
+  void read_correspondence(Model& m) {
+    const auto n = doc_.root().child("correspondence");
+    if (!n) return;  // Model::prepare installs the point formulation
+    expect_children(n, {});
+    m.formulation = create(registry_.formulation, n);
+    const auto stabilization = doc_.root().child("stabilization");
+    if (!m.formulation->uses_stabilization() && stabilization)
+      throw InputError(where(stabilization), "<stabilization> applies to the point formulation only; the " +
+                                                 std::string(n.attribute("type").value()) +
+                                                 " formulation has no zero-energy modes to stabilise: remove it");
   }
 
   // A <stabilization> element (or the defaults when it is absent).
@@ -577,6 +591,9 @@ std::vector<SceneElementDoc> scene_element_docs() {
       {"periporo/plugins/plugin", "One plugin library.", plugin()},
       {"periporo/discretization", "Lattice spacing, horizon and partial volumes (required).",
        discretization()},
+      {"periporo/correspondence", "Correspondence formulation: where the material is evaluated (optional; "
+                                  "default type point; types below under correspondence).",
+       none()},
       {"periporo/stabilization", "Zero-energy-mode control of the correspondence force "
                                  "(optional; default coefficient 0.5).", stabilization()},
       {"periporo/bodies/body", "A body: the union of its shapes, filled with lattice points of "

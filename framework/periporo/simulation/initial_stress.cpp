@@ -17,12 +17,10 @@ double GeostaticStress::surface_height(double x) const {
   return lower->second + s * (upper->second - lower->second);
 }
 
-Mat3 GeostaticStress::kirchhoff(const Model& m, Index point) const {
-  const int D = m.dimension;
-  const Vec3 X = m.point_vector(m.reference_position, point);
-  const int vertical = D - 1;
+Mat3 GeostaticStress::kirchhoff(const Vec3& X, double density, int dimension) const {
+  const int vertical = dimension - 1;
   const double depth = std::max(0.0, surface_height(X[0]) - X[vertical]);
-  const double sigma_v = -m.density[point] * gravity * depth;
+  const double sigma_v = -density * gravity * depth;
   const double pore_pressure = water_density * gravity * depth;
   // plane strain: sigma_zz = sigma_h too
   Mat3 tau = Mat3::Identity() * (k0 * (sigma_v + pore_pressure) - pore_pressure);
@@ -30,26 +28,36 @@ Mat3 GeostaticStress::kirchhoff(const Model& m, Index point) const {
   return tau;  // J = 1 in the in-situ reference: tau = sigma
 }
 
+namespace {
+
+// Whether integration point q of material k lies in the selection (see the header).
+bool selected(const Model& m, Size k, Size q, const std::vector<char>& wanted) {
+  const Index ip = m.materials[k].integration_points[q];
+  if (!m.on_bonds()) return wanted[ip];
+  const auto& b = m.bond_integration;
+  const Size p = b.pair[ip];
+  const auto counts = [&](Index end) { return static_cast<Size>(m.material_of[end]) != k || wanted[end]; };
+  return counts(b.first[p]) && counts(b.second[p]);
+}
+
+}  // namespace
+
 std::string apply_initial_stress(Model& m, const std::vector<Index>& points, const GeostaticStress& field) {
   std::vector<char> wanted(m.point_count(), 0);
   for (const Index i : points) wanted[i] = 1;
-  for (auto& binding : m.materials) {
-    std::vector<Mat3> tau;
-    std::vector<Size> slots;  // position of each selected point in the material's block
-    for (Size k = 0; k < binding.points.size(); ++k) {
-      const Index i = binding.points[k];
-      if (!wanted[i]) continue;
-      slots.push_back(k);
-      tau.push_back(field.kirchhoff(m, i));
-    }
-    for (Size n = 0; n < slots.size(); ++n) {
-      const std::string complaint =
-          binding.model->set_initial_stress(binding.state.data() + slots[n] * binding.state_stride, tau[n]);
+  for (Size k = 0; k < m.materials.size(); ++k) {
+    auto& binding = m.materials[k];
+    for (Size q = 0; q < binding.integration_points.size(); ++q) {
+      if (!selected(m, k, q, wanted)) continue;
+      const Vec3 X = m.integration_point_position(k, q);
+      const std::string complaint = binding.model->set_initial_stress(
+          binding.state.data() + q * binding.state_stride, field.kirchhoff(X, binding.density, m.dimension));
       if (!complaint.empty()) {
-        const Index i = binding.points[slots[n]];
         std::ostringstream s;
-        s << "material '" << binding.name << "' at point " << i << " (X = "
-          << m.point_vector(m.reference_position, i).head(m.dimension).transpose() << "): " << complaint;
+        s << "material '" << binding.name << "' at ";
+        if (m.on_bonds()) s << "the bond with midpoint X = (";
+        else s << "point " << binding.integration_points[q] << " (X = ";
+        s << X.head(m.dimension).transpose() << "): " << complaint;
         return s.str();
       }
     }

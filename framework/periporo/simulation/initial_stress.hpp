@@ -26,12 +26,14 @@ struct GeostaticStress {
   std::vector<std::pair<double, double>> surface;  // (x, H)
 
   double surface_height(double x) const;
-  Mat3 kirchhoff(const Model& m, Index point) const;
+  // tau_0 at reference position X of a material of density rho.
+  Mat3 kirchhoff(const Vec3& X, double density, int dimension) const;
 };
 
-// Encodes tau_0 = field.kirchhoff(point) in the state of each listed point. Returns an
-// empty string, or the first complaint of a material (not supported, not admissible)
-// naming the point.
+// Encodes tau_0 in the state of each integration point of the listed points: at the
+// point itself, or on bonds at the bond's midpoint, for every bond whose ends of that
+// material are all listed. Returns an empty string, or the first complaint of a material
+// (not supported, not admissible) naming the place.
 std::string apply_initial_stress(Model& m, const std::vector<Index>& points, const GeostaticStress& field);
 
 }  // namespace periporo

@@ -5,8 +5,7 @@
 #include <limits>
 
 #include "periporo/base/parallel.hpp"
-#include "periporo/mechanics/deformation_gradient.hpp"
-#include "periporo/mechanics/force_state.hpp"
+#include "periporo/mechanics/point_correspondence.hpp"
 #include "periporo/mechanics/shape_tensor.hpp"
 
 namespace periporo {
@@ -49,11 +48,15 @@ double stretch_ratio(int dimension, const ElasticModuli& e) {
 
 void Model::prepare() {
   reference_weighted_volume = compute_shape_tensors(*this);
+  if (!formulation) formulation = std::make_unique<PointCorrespondence>();
+  formulation->prepare(*this);
+  if (!formulation->uses_stabilization()) stabilization.coefficient = 0;
   set_stabilization(stabilization);
   for (auto& mat : materials) {
     mat.state_stride = mat.model->state_size();
-    mat.state.assign(mat.points.size() * mat.state_stride, 0.0);
-    if (mat.state_stride > 0) mat.model->initialize_state(mat.state.data(), mat.points.size());
+    const Size n = mat.integration_points.size();
+    mat.state.assign(n * mat.state_stride, 0.0);
+    if (mat.state_stride > 0) mat.model->initialize_state(mat.state.data(), n);
   }
   classify_boundaries();
 }
@@ -105,11 +108,13 @@ bool Model::remove_boundary(const std::string& name) {
 namespace {
 StressUpdate batch_of(Model& m, MaterialBinding& mat, Size begin, Size end, double dt) {
   StressUpdate u;
-  u.points = mat.points.data() + begin;
+  u.points = mat.integration_points.data() + begin;
   u.count = end - begin;
-  u.F_old = m.previous_deformation_gradient.data();
-  u.F_new = m.deformation_gradient.data();
-  u.P = m.piola_stress.data();
+  auto& b = m.bond_integration;
+  const bool bonds = m.on_bonds();
+  u.F_old = bonds ? b.previous_deformation_gradient.data() : m.previous_deformation_gradient.data();
+  u.F_new = bonds ? b.deformation_gradient.data() : m.deformation_gradient.data();
+  u.P = bonds ? b.piola_stress.data() : m.piola_stress.data();
   u.state = mat.state.data() + begin * mat.state_stride;
   u.state_stride = mat.state_stride;
   u.dt = dt;
@@ -118,18 +123,16 @@ StressUpdate batch_of(Model& m, MaterialBinding& mat, Size begin, Size end, doub
 }  // namespace
 
 void Model::compute_internal_force(double dt) {
-  if (bond_failure.critical_stretch > 0) break_stretched_bonds(*this);
-  std::swap(previous_deformation_gradient, deformation_gradient);
-  compute_deformation_gradient(*this);
+  if (bond_failure.critical_stretch > 0 && break_stretched_bonds(*this) > 0) formulation->bonds_changed(*this);
+  formulation->compute_kinematics(*this);
   update_stress(dt);
   if (stabilization.yielding_factor < 1 && stabilization.coefficient > 0) update_stabilization_moduli();
-  compute_bond_operator(*this);
-  compute_force_density(*this);
+  formulation->compute_force(*this);
 }
 
 void Model::update_stress(double dt) {
   for (auto& mat : materials) {
-    parallel_for_chunks(mat.points.size(), [&](Size begin, Size end) {
+    parallel_for_chunks(mat.integration_points.size(), [&](Size begin, Size end) {
       mat.model->update_stress(batch_of(*this, mat, begin, end, dt));
     });
   }
@@ -192,10 +195,44 @@ StressUpdate Model::material_batch(Size material) const {
   // The batch type carries writable pointers for update_stress; read-only users
   // (outputs, energies) receive it through const member functions of the model.
   auto& self = const_cast<Model&>(*this);
-  return batch_of(self, self.materials[material], 0, materials[material].points.size(), 0.0);
+  return batch_of(self, self.materials[material], 0, materials[material].integration_points.size(), 0.0);
+}
+
+void Model::material_output(Size material, std::size_t field, std::vector<double>& out) const {
+  const auto& mat = materials[material];
+  std::vector<double> local(mat.integration_points.size());
+  mat.model->evaluate_output(material_batch(material), field, local.data());
+  if (!on_bonds()) {
+    for (Size k = 0; k < mat.points.size(); ++k) out[mat.points[k]] = local[k];
+    return;
+  }
+  const auto& b = bond_integration;
+  for (const Index i : mat.points) {
+    double sum = 0;
+    for (Size e = bonds.offset[i]; e < bonds.offset[i + 1]; ++e) sum += bonds.weight[e] * local[b.slot[b.ip_of[e]]];
+    out[i] = b.family_volume[i] > 0 ? sum / b.family_volume[i] : 0.0;
+  }
+}
+
+Vec3 Model::integration_point_position(Size material, Size q) const {
+  const Index ip = materials[material].integration_points[q];
+  if (!on_bonds()) return point_vector(reference_position, ip);
+  const Size p = bond_integration.pair[ip];
+  return 0.5 * (point_vector(reference_position, bond_integration.first[p]) +
+                point_vector(reference_position, bond_integration.second[p]));
 }
 
 double Model::stored_energy() const {
+  if (on_bonds()) {
+    std::vector<double> energy(bond_integration.size(), 0.0);
+    for (Size k = 0; k < materials.size(); ++k) {
+      const auto& mat = materials[k];
+      std::vector<double> local(mat.integration_points.size());
+      if (!mat.model->stored_energy(material_batch(k), local.data())) return std::numeric_limits<double>::quiet_NaN();
+      for (Size s = 0; s < local.size(); ++s) energy[mat.integration_points[s]] = local[s];
+    }
+    return deterministic_sum(energy.size(), [&](Size q) { return energy[q] * bond_integration.weight[q]; });
+  }
   std::vector<double> energy(point_count(), 0.0);
   for (Size k = 0; k < materials.size(); ++k) {
     const auto& mat = materials[k];

@@ -10,8 +10,10 @@
 
 #include "periporo/base/types.hpp"
 #include "periporo/discretization/bond_families.hpp"
+#include "periporo/discretization/bond_integration.hpp"
 #include "periporo/interfaces/boundary_condition.hpp"
 #include "periporo/interfaces/constitutive_model.hpp"
+#include "periporo/interfaces/correspondence_formulation.hpp"
 
 namespace periporo {
 
@@ -22,7 +24,10 @@ struct MaterialBinding {
   double density = 0;
   ElasticModuli moduli;
   std::vector<Index> points;  // global indices, increasing
-  std::vector<double> state;  // state_stride values per point, in the order of `points`
+  // Where the material is evaluated, set by the formulation: its points (indices into
+  // the point arrays F, P) or its bonds (indices into BondIntegration's F, P).
+  std::vector<Index> integration_points;
+  std::vector<double> state;  // state_stride values per integration point, in their order
   Size state_stride = 0;
 };
 
@@ -100,6 +105,10 @@ class Model {
   std::vector<double> bond_operator;             // scratch: P K^-1 - G F (D*D each)
 
   BondFamilies bonds;
+  // The correspondence formulation (point when none is set before prepare()) and, for
+  // the bond-associated one, the bonds' integration points.
+  std::unique_ptr<const CorrespondenceFormulation> formulation;
+  BondIntegration bond_integration;
   std::vector<MaterialBinding> materials;
   std::vector<std::unique_ptr<BoundaryCondition>> boundaries;
   std::vector<std::string> boundary_names;  // parallel to boundaries; "" when unnamed
@@ -113,8 +122,10 @@ class Model {
 
   // Allocates every per-point array for n points (reference positions must be set).
   void allocate(Size n);
-  // Shape tensors, stabilisation moduli, F = 1 and the material states (after bonds).
+  // Shape tensors, the formulation's integration points, stabilisation moduli, F = 1 and
+  // the material states (after bonds).
   void prepare();
+  bool on_bonds() const { return formulation && formulation->on_bonds(); }
   // Sets the stabilisation and recomputes G_i (and r_i) from the current reference
   // weighted volumes (detached points keep G = 0): at set-up and after re-referencing.
   void set_stabilization(const Stabilization& s);
@@ -144,8 +155,16 @@ class Model {
   // Force that the supports exert on these points, sum of (rho a - L - b - d) V
   // (zero contribution from free components).
   Vec3 reaction_force(const std::vector<Index>& points) const;
-  // A batch covering all points of material `m` (read-only use: outputs, energy).
+  // A batch covering all integration points of material `m` (read-only use: outputs,
+  // energy); with the point formulation these are its points.
   StressUpdate material_batch(Size material) const;
+  // Output field `field` of material `material` per point, written into out[i] for the
+  // material's points (out has point_count() entries); on bonds, the family average
+  // sum_j w_ij v_ij / n_i.
+  void material_output(Size material, std::size_t field, std::vector<double>& out) const;
+  // Reference position of integration point q of material `material` (a point, or the
+  // midpoint of a bond).
+  Vec3 integration_point_position(Size material, Size q) const;
   // Support reaction per volume on one degree of freedom.
   double reaction_density(Size dof) const;
   Vec3 point_vector(const std::vector<double>& field, Index i) const;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "periporo/mechanics/force_state.hpp"
 #include "periporo/mechanics/shape_tensor.hpp"
 #include "periporo/simulation/model.hpp"
 
@@ -23,12 +22,14 @@ double re_reference(Model& m) {
   m.set_stabilization(m.stabilization);
   std::fill(m.deformation_gradient.begin(), m.deformation_gradient.end(), Mat3::Identity());
   std::fill(m.previous_deformation_gradient.begin(), m.previous_deformation_gradient.end(), Mat3::Identity());
+  auto& b = m.bond_integration;
+  std::fill(b.deformation_gradient.begin(), b.deformation_gradient.end(), Mat3::Identity());
+  std::fill(b.previous_deformation_gradient.begin(), b.previous_deformation_gradient.end(), Mat3::Identity());
   for (auto& mat : m.materials)
-    if (mat.state_stride > 0) mat.model->re_reference_state(mat.state.data(), mat.points.size());
+    if (mat.state_stride > 0) mat.model->re_reference_state(mat.state.data(), mat.integration_points.size());
   // P at F = 1 from the kept states (a stress update with f = 1 changes no state).
   m.update_stress(0.0);
-  compute_bond_operator(m);
-  compute_force_density(m);
+  m.formulation->compute_force(m);
   return largest / m.spacing;
 }
 

@@ -1,0 +1,55 @@
+// The integration points of the bond-associated correspondence formulation
+// (docs/theory.md, section 3): the material is evaluated on every undirected bond
+// {i, j}, not at the points. A bond whose two ends belong to different materials
+// carries two integration points, one per material, each with the ends' share of the
+// bond's weight, so that every material only ever sees its own ends.
+//
+// Energy: W = sum_q c_q psi(F_q), with c_q the sum over the ends e of the pair that
+// carry q's material of V_e w_e / n_e (w_e the bond's weight in e's family, n_e = sum of
+// e's weights). For an affine motion sum_q c_q = sum_i V_i: W is exactly the continuum
+// energy of the body.
+#pragma once
+
+#include <vector>
+
+#include "periporo/base/types.hpp"
+#include "periporo/discretization/bond_families.hpp"
+
+namespace periporo {
+
+struct BondIntegration {
+  // -- per pair (undirected bond {i, j}, i < j) --
+  std::vector<Index> first, second;  // i, j
+  std::vector<Size> forward;         // CSR entry i -> j in i's family
+  std::vector<Size> ip_offset;       // pairs + 1: the pair's integration points
+  // -- per CSR entry (directed bond) --
+  std::vector<Size> pair_of;  // the pair of the entry
+  std::vector<Size> ip_of;    // the pair's integration point of the entry owner's material
+  // -- per integration point --
+  std::vector<Size> pair;      // its pair
+  std::vector<int> material;   // index into Model::materials
+  std::vector<Size> slot;      // its position in the material's state block
+  std::vector<double> weight;  // c_q (0 for a broken bond)
+  std::vector<Mat3> deformation_gradient;           // F_q (plane strain: F33 = 1)
+  std::vector<Mat3> previous_deformation_gradient;  // F_q at the start of the step
+  std::vector<Mat3> piola_stress;                   // P_q
+  // -- per point --
+  std::vector<double> family_volume;  // n_i = sum_j w_ij
+  // -- scratch per pair, written by the force stage --
+  std::vector<double> pair_stress;  // A_p: D*D, what flows into the ends' F
+  std::vector<double> pair_force;   // T_p: D, the direct pair force
+
+  Size pair_count() const { return first.size(); }
+  Size size() const { return pair.size(); }
+  bool empty() const { return ip_offset.empty(); }
+};
+
+// Pairs from symmetric families, integration points by the ends' materials, and the
+// weights. Throws std::logic_error if a family is not symmetric.
+BondIntegration make_bond_integration(const BondFamilies& bonds, const std::vector<int>& material_of,
+                                      const std::vector<double>& volume);
+
+// n_i and c_q from the current bond weights (after bonds broke, or a restored checkpoint).
+void compute_bond_weights(BondIntegration& b, const BondFamilies& bonds, const std::vector<double>& volume);
+
+}  // namespace periporo

@@ -1,0 +1,33 @@
+// Correspondence formulation: where the material is evaluated and how its stresses
+// become the force density (docs/theory.md, sections 2 and 3). Two are built in:
+// "point" (one deformation gradient and stress per point, with the zero-energy-mode
+// penalty of <stabilization>) and "bond_associated" (one per bond, no penalty).
+// The materials never know which: they update batches of integration points.
+#pragma once
+
+namespace periporo {
+
+class Model;
+
+class CorrespondenceFormulation {
+ public:
+  virtual ~CorrespondenceFormulation() = default;
+
+  // Whether the materials are evaluated on bonds (BondIntegration) or at the points.
+  virtual bool on_bonds() const = 0;
+  // Whether <stabilization> applies (the point formulation's zero-energy-mode penalty).
+  virtual bool uses_stabilization() const = 0;
+
+  // After the bonds, the shape tensors and the materials' points exist: builds the
+  // integration points (Model::materials[k].integration_points).
+  virtual void prepare(Model& m) const = 0;
+  // The bonds' weights changed (bond failure, a restored checkpoint).
+  virtual void bonds_changed(Model& /*m*/) const {}
+  // F at every integration point from the current positions (the previous F kept).
+  virtual void compute_kinematics(Model& m) const = 0;
+  // L from the stresses at the integration points; the point fields F and P (outputs)
+  // are brought up to date too.
+  virtual void compute_force(Model& m) const = 0;
+};
+
+}  // namespace periporo

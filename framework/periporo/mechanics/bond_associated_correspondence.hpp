@@ -1,0 +1,31 @@
+// The bond-associated formulation (docs/theory.md 3): every bond carries its own
+// deformation gradient, stress and material state (discretization/bond_integration.hpp),
+// and the force is the exact derivative of the bonds' energy. It has no zero-energy
+// modes and takes no penalty, so plastic mechanisms are resisted by the material alone.
+#pragma once
+
+#include "periporo/base/parameters.hpp"
+#include "periporo/interfaces/correspondence_formulation.hpp"
+#include "periporo/mechanics/bond_deformation_gradient.hpp"
+
+namespace periporo {
+
+class BondAssociatedCorrespondence : public CorrespondenceFormulation {
+ public:
+  explicit BondAssociatedCorrespondence(BondVolume volume = BondVolume::bond) : volume_(volume) {}
+  explicit BondAssociatedCorrespondence(const Parameters& p);
+  static ParameterSchema schema();
+  static const char* summary();
+
+  bool on_bonds() const override { return true; }
+  bool uses_stabilization() const override { return false; }
+  void prepare(Model& m) const override;
+  void bonds_changed(Model& m) const override;
+  void compute_kinematics(Model& m) const override;
+  void compute_force(Model& m) const override;
+
+ private:
+  BondVolume volume_;
+};
+
+}  // namespace periporo

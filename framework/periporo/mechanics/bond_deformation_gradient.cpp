@@ -1,0 +1,94 @@
+#include "periporo/mechanics/bond_deformation_gradient.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <sstream>
+
+#include "periporo/base/error.hpp"
+#include "periporo/base/parallel.hpp"
+#include "periporo/simulation/model.hpp"
+
+namespace periporo {
+
+template <int D>
+BondKinematics<D> bond_kinematics(const Model& m, Size p) {
+  const auto& b = m.bond_integration;
+  const Index i = b.first[p], j = b.second[p];
+  BondKinematics<D> k;
+  k.xi = vec_at<D>(m.reference_position.data(), j) - vec_at<D>(m.reference_position.data(), i);
+  const Vec<D> Y = vec_at<D>(m.position.data(), j) - vec_at<D>(m.position.data(), i);
+  k.average = 0.5 * (m.deformation_gradient[i].template topLeftCorner<D, D>() +
+                     m.deformation_gradient[j].template topLeftCorner<D, D>());
+  k.bond = k.average + (Y - k.average * k.xi) * k.xi.transpose() / k.xi.squaredNorm();
+  return k;
+}
+
+template BondKinematics<2> bond_kinematics<2>(const Model&, Size);
+template BondKinematics<3> bond_kinematics<3>(const Model&, Size);
+
+namespace {
+
+bool broken(const BondIntegration& b, Size p) {
+  for (Size q = b.ip_offset[p]; q < b.ip_offset[p + 1]; ++q)
+    if (b.weight[q] != 0.0) return false;
+  return true;
+}
+
+template <int D>
+[[noreturn]] void report_inverted(const Model& m, Size p, double J) {
+  const auto& b = m.bond_integration;
+  std::ostringstream msg;
+  msg << "during step " << m.step + 1 << " (from t = " << m.time << " s): the bond between points " << b.first[p]
+      << " and " << b.second[p] << " (reference midpoint ";
+  for (int d = 0; d < D; ++d)
+    msg << (d ? ", " : "(")
+        << 0.5 * (m.reference_position[D * b.first[p] + d] + m.reference_position[D * b.second[p] + d]);
+  msg << ")) has J = det F_b = " << J << " (must be positive and finite): the body inverted or the run went unstable";
+  throw RunError(msg.str());
+}
+
+template <int D>
+void gradients(Model& m, BondVolume volume) {
+  auto& b = m.bond_integration;
+  std::swap(b.previous_deformation_gradient, b.deformation_gradient);
+  const Size pairs = b.pair_count();
+  std::atomic<Size> first_bad{pairs};
+  parallel_for_chunks(pairs, [&](Size begin, Size end) {
+    for (Size p = begin; p < end; ++p) {
+      if (broken(b, p)) {
+        for (Size q = b.ip_offset[p]; q < b.ip_offset[p + 1]; ++q)
+          b.deformation_gradient[q] = b.previous_deformation_gradient[q];
+        continue;
+      }
+      const BondKinematics<D> k = bond_kinematics<D>(m, p);
+      Mat<D> F = k.bond;
+      const double J = F.determinant();
+      bool bad = !(J > 0.0) || !std::isfinite(J);
+      if (volume == BondVolume::points && !bad) {
+        const double Jbar = k.average.determinant();
+        bad = !(Jbar > 0.0);
+        F *= std::pow(Jbar / J, 1.0 / D);
+      }
+      if (bad) {
+        Size seen = first_bad.load();
+        while (p < seen && !first_bad.compare_exchange_weak(seen, p)) {
+        }
+      }
+      Mat3 F3 = Mat3::Identity();
+      F3.template topLeftCorner<D, D>() = F;
+      for (Size q = b.ip_offset[p]; q < b.ip_offset[p + 1]; ++q) b.deformation_gradient[q] = F3;
+    }
+  });
+  if (first_bad.load() < pairs) {
+    const Size p = first_bad.load();
+    report_inverted<D>(m, p, bond_kinematics<D>(m, p).bond.determinant());
+  }
+}
+
+}  // namespace
+
+void compute_bond_deformation_gradients(Model& m, BondVolume volume) {
+  m.dimension == 2 ? gradients<2>(m, volume) : gradients<3>(m, volume);
+}
+
+}  // namespace periporo

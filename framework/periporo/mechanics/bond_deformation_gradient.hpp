@@ -1,0 +1,35 @@
+// The deformation gradient of a bond {i, j} (Breitzman and Dayal 2018; the Lagrangian
+// bond-associated form of Behzadinasab and Foster; docs/theory.md 3.1):
+//   F_b = Fbar + (Y - Fbar xi) (x) xi / |xi|^2,   Fbar = (F_i + F_j) / 2,
+// the average of the ends' gradients with its component along the bond replaced by the
+// bond's own stretch: F_b xi = Y exactly. Symmetric in i and j, so one F per pair.
+//
+// With BondVolume::points (the selective variant of Scabbia et al. 2025, docs/theory.md
+// 3.3) the volume change comes from the ends' gradients and only the isochoric part
+// from the bond: F*_b = (det Fbar / det F_b)^(1/D) F_b (in-plane determinants in 2D).
+#pragma once
+
+#include "periporo/base/types.hpp"
+
+namespace periporo {
+
+class Model;
+
+enum class BondVolume { bond, points };
+
+// Fbar and F_b of pair p from the point gradients and positions (in-plane block).
+template <int D>
+struct BondKinematics {
+  Mat<D> average;  // Fbar
+  Mat<D> bond;     // F_b
+  Vec<D> xi;       // reference bond vector X_j - X_i
+};
+template <int D>
+BondKinematics<D> bond_kinematics(const Model& m, Size pair);
+
+// Writes the integration points' F (3x3, F33 = 1 in plane strain) from the point F
+// (already computed) and the positions. A bond with det F_b <= 0 stops the run
+// (RunError naming its two points). Broken bonds keep their last F.
+void compute_bond_deformation_gradients(Model& m, BondVolume volume);
+
+}  // namespace periporo
