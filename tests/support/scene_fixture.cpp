@@ -14,8 +14,12 @@ std::string block_scene(int dimension, const std::map<std::string, std::string>&
       {"material", "hencky_elastic"}, {"bulk", "1e6"}, {"shear", "6e5"}, {"density", "1000"},
       {"lower", dimension == 2 ? "0 0" : "0 0 0"}, {"upper", dimension == 2 ? "2 1" : "1 1 1"},
       {"end_time", "0"}, {"time_step", "auto"}, {"neighbor_search", "cell_list"},
-      {"material_extra", ""}, {"plugin", "elastic"}};
+      {"material_extra", ""}, {"plugin", "elastic"}, {"correspondence", ""}};
   for (const auto& [key, value] : values) v[key] = value;
+  // A <correspondence> element replaces <stabilization> (the bond-associated formulation refuses one).
+  const std::string formulation = v["correspondence"].empty()
+                                      ? "  <stabilization coefficient=\"{stabilization}\"/>\n"
+                                      : "  <correspondence {correspondence}/>\n";
   const std::string text =
       "<periporo dimension=\"" + std::to_string(dimension) + "\">\n"
       "  <plugins><plugin name=\"{plugin}\"/></plugins>\n"
@@ -23,7 +27,7 @@ std::string block_scene(int dimension, const std::map<std::string, std::string>&
       "partial_volume=\"{partial_volume}\" jitter=\"{jitter}\"/>\n"
       "  <influence type=\"{influence}\"/>\n"
       "  <neighbor_search type=\"{neighbor_search}\"/>\n"
-      "  <stabilization coefficient=\"{stabilization}\"/>\n"
+      + formulation +
       "  <materials><material name=\"m\" type=\"{material}\" density=\"{density}\" "
       "bulk_modulus=\"{bulk}\" shear_modulus=\"{shear}\" {material_extra}/></materials>\n"
       "  <bodies><body material=\"m\"><box lower=\"{lower}\" upper=\"{upper}\"/></body></bodies>\n"

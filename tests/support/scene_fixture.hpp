@@ -22,7 +22,8 @@ struct Environment {
 
 // A rectangular (2D) or box (3D) block of one material; `extra` is inserted before
 // </periporo> (regions, boundary conditions, outputs). Placeholders in {braces} of
-// `values` replace the defaults below.
+// `values` replace the defaults below; {correspondence} (attributes of a <correspondence>
+// element, e.g. type="bond_associated") replaces <stabilization>.
 std::string block_scene(int dimension, const std::map<std::string, std::string>& values = {},
                         const std::string& extra = "");
 

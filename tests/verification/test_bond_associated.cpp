@@ -1,0 +1,277 @@
+// The bond-associated formulation (docs/theory.md 3) against exact properties of its
+// discrete energy W = sum_q c_q psi(F_q): affine motions give every bond the imposed F
+// and no interior force, the force is -dW/du, total force and moment vanish, the
+// stiffness has no null space beyond the rigid motions (the point formulation without
+// its penalty has), and a yielded, prestressed block spun through 360 degrees carries
+// its stress round with it.
+#include <catch2/catch.hpp>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "periporo/simulation/model.hpp"
+#include "scene_fixture.hpp"
+
+using namespace periporo;
+
+namespace {
+
+const char* const kBond = "type=\"bond_associated\"";
+const char* const kBondPoints = "type=\"bond_associated\" volume=\"points\"";
+
+Mat3 rotation(int D, double theta) {
+  return Eigen::AngleAxisd(theta, Vec3(0, 0, 1)).toRotationMatrix() *
+         (D == 3 ? Eigen::AngleAxisd(0.5 * theta, Vec3(1, 0, 0)).toRotationMatrix() : Mat3::Identity());
+}
+
+// Stretch 30 %, a shear, then a rotation of 90 degrees (about z; in 3D also 45 about x).
+Mat3 large_affine_map(int D) {
+  Mat3 U = Mat3::Identity();
+  U.topLeftCorner(D, D).diagonal().setConstant(0.9);
+  U(0, 0) = 1.3;
+  U(0, 1) = 0.2;
+  if (D == 3) U(1, 2) = -0.1;
+  return rotation(D, 0.5 * std::numbers::pi) * U;
+}
+
+void place(Model& m, const std::function<Vec3(const Vec3&)>& motion) {
+  for (Size i = 0; i < m.point_count(); ++i) {
+    const Vec3 X = m.point_vector(m.reference_position, static_cast<Index>(i));
+    const Vec3 x = motion(X);
+    for (int d = 0; d < m.dimension; ++d) m.displacement[m.dimension * i + d] = x[d] - X[d];
+  }
+  m.update_positions();
+}
+
+double largest_bond_stress(const Model& m) {
+  double s = 0;
+  for (const Mat3& P : m.bond_integration.piola_stress) s = std::max(s, P.norm());
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("bond-associated: an affine motion gives every bond the imposed F, and no interior force") {
+  for (int D : {2, 3}) {
+    for (const char* formulation : {kBond, kBondPoints}) {
+      for (const char* jitter : {"0", "0.3"}) {
+        const double size = D == 2 ? 2.4 : 1.6;
+        testing::Environment env;
+        Scene scene = env.build(testing::block_scene(
+            D, {{"correspondence", formulation}, {"jitter", jitter}, {"ratio", D == 2 ? "3.015" : "2.015"},
+                {"upper", D == 2 ? "2.4 2.4" : "1.6 1.6 1.6"}}));
+        Model& m = scene.simulation->model;
+        const Mat3 F0 = large_affine_map(D);
+        place(m, [&](const Vec3& X) { return Vec3(F0 * X + Vec3(0.3, -0.2, 0.1)); });
+        m.compute_internal_force(0.0);
+        double F_error = 0;
+        for (const Mat3& F : m.bond_integration.deformation_gradient) F_error = std::max(F_error, (F - F0).norm());
+        const double P = largest_bond_stress(m);
+        REQUIRE(P > 1e5);  // really stressed
+        // The bond force reaches three horizons: a pair's weight holds both ends' n.
+        const double margin = 3 * m.horizon + 0.5 * m.spacing;
+        double worst = 0;
+        Size interior = 0;
+        for (Size i = 0; i < m.point_count(); ++i) {
+          if (!testing::is_interior(m, static_cast<Index>(i), margin, Vec3::Zero(), Vec3::Constant(size))) continue;
+          ++interior;
+          worst = std::max(worst, m.point_vector(m.force_density, static_cast<Index>(i)).norm() * m.horizon / P);
+        }
+        INFO("D=" << D << " " << formulation << " jitter=" << jitter << ": |F_b - F| " << F_error
+                  << ", interior |L| delta / |P| " << worst << " over " << interior << " points");
+        CHECK(F_error < 1e-12 * F0.norm());
+        CHECK(interior > 0);
+        // On a jittered lattice the bond quadrature is not linearly consistent either
+        // (docs/verification.md, bond-associated: 0.5 at jitter 0.3, the point formulation 0.2).
+        if (std::string(jitter) == "0") CHECK(worst < 1e-10);
+      }
+    }
+  }
+}
+
+namespace {
+
+// A random smooth-plus-rough deformation: an affine part and a random 2 % of dx per dof.
+void deform_randomly(Model& m, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Mat3 A = Mat3::Identity();
+  A.topLeftCorner(m.dimension, m.dimension) += 0.05 * Mat3::Random().topLeftCorner(m.dimension, m.dimension);
+  place(m, [&](const Vec3& X) {
+    Vec3 r(u(rng), u(rng), u(rng));
+    return Vec3(A * X + 0.02 * m.spacing * r);
+  });
+}
+
+double energy_at(Model& m) {
+  m.compute_internal_force(0.0);
+  return m.stored_energy();
+}
+
+}  // namespace
+
+TEST_CASE("bond-associated: the force is -dW/du, and total force and moment vanish") {
+  for (int D : {2, 3}) {
+    for (const char* formulation : {kBond, kBondPoints}) {
+      testing::Environment env;
+      Scene scene = env.build(testing::block_scene(
+          D, {{"correspondence", formulation}, {"jitter", "0.3"}, {"influence", "conical"},
+              {"upper", D == 2 ? "0.8 0.6" : "0.5 0.4 0.4"}}));
+      Model& m = scene.simulation->model;
+      deform_randomly(m, 7);
+      m.compute_internal_force(0.0);
+      const std::vector<double> L = m.force_density;
+      // Central differences of W over a sample of degrees of freedom (every 7th).
+      const double h = 1e-6 * m.spacing;
+      double worst = 0, scale = 0;
+      for (Size k = 0; k < L.size(); k += 7) {
+        const double x0 = m.displacement[k];
+        m.displacement[k] = x0 + h;
+        m.update_positions();
+        const double up = energy_at(m);
+        m.displacement[k] = x0 - h;
+        m.update_positions();
+        const double down = energy_at(m);
+        m.displacement[k] = x0;
+        m.update_positions();
+        const double exact = L[k] * m.volume[k / static_cast<Size>(D)];
+        worst = std::max(worst, std::abs(exact + (up - down) / (2 * h)));
+        scale = std::max(scale, std::abs(exact));
+      }
+      // Total force and moment of the internal forces (a free body in any state).
+      Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
+      double magnitude = 0, arm = 0;
+      for (Size i = 0; i < m.point_count(); ++i) {
+        const Vec3 f = m.point_vector(L, static_cast<Index>(i)) * m.volume[i];
+        const Vec3 x = m.point_vector(m.position, static_cast<Index>(i));
+        force += f;
+        moment += x.cross(f);
+        magnitude += f.norm();
+        arm = std::max(arm, x.norm());
+      }
+      INFO("D=" << D << " " << formulation << ": |L V + dW/du| " << worst << " of " << scale << "; total force "
+                << force.norm() << ", moment " << moment.norm() << " against sum |f| " << magnitude);
+      REQUIRE(scale > 0);
+      CHECK(worst < 1e-6 * scale);
+      CHECK(force.norm() < 1e-12 * magnitude);
+      CHECK(moment.norm() < 1e-12 * magnitude * arm);
+    }
+  }
+}
+
+namespace {
+
+// Eigenvalues of the stiffness -d(L V)/du of a free patch at the reference state
+// (central differences of the force), divided by the shear modulus (2D: Pa / Pa).
+Eigen::VectorXd patch_stiffness_eigenvalues(Model& m) {
+  const Size n = m.displacement.size();
+  Eigen::MatrixXd K(n, n);
+  const double h = 1e-7 * m.spacing;
+  for (Size b = 0; b < n; ++b) {
+    std::vector<double> column(n);
+    for (double sign : {1.0, -1.0}) {
+      m.displacement[b] = sign * h;
+      m.update_positions();
+      m.compute_internal_force(0.0);
+      for (Size a = 0; a < n; ++a)
+        column[a] -= sign * m.force_density[a] * m.volume[a / static_cast<Size>(m.dimension)] / (2 * h);
+    }
+    m.displacement[b] = 0;
+    for (Size a = 0; a < n; ++a) K(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) = column[a];
+  }
+  m.update_positions();
+  const Eigen::MatrixXd symmetric = 0.5 * (K + K.transpose());
+  CHECK((K - K.transpose()).norm() < 1e-5 * K.norm());  // the force has an energy
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(symmetric).eigenvalues() / m.materials[0].moduli.shear;
+}
+
+}  // namespace
+
+TEST_CASE("bond-associated: a free patch has no zero-energy modes; the point formulation without penalty has") {
+  // 8 x 8 points, delta = 3.015 dx, constant influence: 3 rigid modes in plane strain.
+  const auto lowest = [](const std::map<std::string, std::string>& v) {
+    std::map<std::string, std::string> values = {{"upper", "0.8 0.8"}, {"shear", "1e6"}, {"bulk", "2.1667e6"}};
+    values.insert(v.begin(), v.end());
+    testing::Environment env;
+    Scene scene = env.build(testing::block_scene(2, values));
+    return patch_stiffness_eigenvalues(scene.simulation->model);
+  };
+  const Eigen::VectorXd bond = lowest({{"correspondence", kBond}});
+  const Eigen::VectorXd points = lowest({{"correspondence", kBondPoints}});
+  const Eigen::VectorXd penalty = lowest({{"stabilization", "0.5"}});
+  const Eigen::VectorXd bare = lowest({{"stabilization", "0"}});
+  const auto below = [](const Eigen::VectorXd& e, double limit) { return (e.array() < limit).count(); };
+  INFO("lowest non-rigid eigenvalue / mu: bond " << bond(3) << ", bond with point volume " << points(3)
+       << ", point C_s 0.5 " << penalty(3) << ", point C_s 0 " << bare(3) << " (" << below(bare, 0.02)
+       << " below 0.02)");
+  // Three rigid modes in every formulation (translations and the infinitesimal rotation).
+  for (const auto* e : {&bond, &points, &penalty, &bare}) CHECK(std::abs((*e)(2)) < 1e-6 * (*e)(e->size() - 1));
+  // Above them, a formulation without spurious modes starts at the patch's lowest
+  // physical mode, at the same order in every consistent formulation (0.34 mu with the
+  // penalty); a zero-energy mode lies orders below it (the bare point formulation: 7e-4 mu,
+  // and 21 modes below 0.02 mu; prototype of docs/theory.md 3: 0.25 mu for the bond form).
+  CHECK(bond(3) > 0.5 * penalty(3));
+  CHECK(points(3) > 0.5 * penalty(3));
+  CHECK(below(bond, 0.02) == 3);
+  CHECK(below(bare, 0.02) > 3);
+  CHECK(bare(3) < 0.01 * penalty(3));
+}
+
+namespace {
+
+const char* const kYieldingSoil =
+    "cohesion=\"2e4\" residual_cohesion=\"8e3\" softening_modulus=\"-2e5\" friction_angle=\"35\" "
+    "dilation_angle=\"15\" matching=\"plane_strain_non_associated\"";
+
+// Kirchhoff stress of every integration point.
+std::vector<Mat3> bond_kirchhoff(const Model& m) {
+  std::vector<Mat3> tau;
+  for (Size q = 0; q < m.bond_integration.size(); ++q)
+    tau.push_back(m.bond_integration.piola_stress[q] * m.bond_integration.deformation_gradient[q].transpose());
+  return tau;
+}
+
+}  // namespace
+
+TEST_CASE("bond-associated: a yielded, prestressed block spun through 360 degrees keeps its stress objective") {
+  for (int D : {2, 3}) {
+    for (const char* formulation : {kBond, kBondPoints}) {
+      testing::Environment env;
+      Scene scene = env.build(testing::block_scene(
+          D, {{"correspondence", formulation}, {"plugin", "drucker_prager"}, {"material", "drucker_prager"},
+              {"bulk", "3.8e6"}, {"shear", "2.2e6"}, {"material_extra", kYieldingSoil},
+              {"upper", D == 2 ? "0.6 0.6" : "0.4 0.4 0.4"}}));
+      Model& m = scene.simulation->model;
+      // Compress and shear into the plastic range in 40 steps.
+      Mat3 G = Mat3::Identity();
+      for (int n = 1; n <= 40; ++n) {
+        G = Mat3::Identity();
+        G(0, 0) = 1 - 0.0015 * n;
+        G(0, 1) = 0.001 * n;
+        place(m, [&](const Vec3& X) { return Vec3(G * X); });
+        m.compute_internal_force(1e-3);
+      }
+      double yielded = 0;
+      for (Size q = 0; q < m.materials[0].integration_points.size(); ++q)
+        yielded += m.materials[0].state[q * m.materials[0].state_stride + 8];
+      REQUIRE(yielded == static_cast<double>(m.bond_integration.size()));  // every bond flows
+      const std::vector<Mat3> tau0 = bond_kirchhoff(m);
+      double worst = 0, size = 0;
+      for (const Mat3& t : tau0) size = std::max(size, t.norm());
+      const int steps = 72;
+      for (int n = 1; n <= steps; ++n) {
+        const Mat3 R = rotation(D, 2 * std::numbers::pi * n / steps);
+        place(m, [&](const Vec3& X) { return Vec3(R * G * X); });
+        m.compute_internal_force(1e-3);
+        const std::vector<Mat3> tau = bond_kirchhoff(m);
+        for (Size q = 0; q < tau.size(); ++q) worst = std::max(worst, (tau[q] - R * tau0[q] * R.transpose()).norm());
+      }
+      INFO("D=" << D << " " << formulation << ": |tau - R tau0 R^T| " << worst << " of |tau0| " << size);
+      CHECK(size > 1e4);
+      CHECK(worst < 1e-9 * size);
+    }
+  }
+}
