@@ -8,11 +8,18 @@
 
 namespace periporo::verification {
 
+inline std::string formulation_xml(const Case& c) {
+  if (c.formulation == "point")
+    return "  <stabilization coefficient=\"" + number(c.stabilization) + "\" yielding_factor=\"" +
+           number(c.yielding_factor) + "\"/>\n";
+  if (c.formulation == "bond_associated_points") return "  <correspondence type=\"bond_associated\" volume=\"points\"/>\n";
+  return "  <correspondence type=\"" + c.formulation + "\"/>\n";
+}
+
 inline std::string discretization_xml(const Case& c, double spacing) {
   return "  <discretization spacing=\"" + number(spacing) + "\" horizon_ratio=\"" + number(c.ratio) +
-         "\" jitter=\"" + number(c.jitter) + "\"/>\n  <influence type=\"" + c.influence +
-         "\"/>\n  <stabilization coefficient=\"" + number(c.stabilization) +
-         "\" yielding_factor=\"" + number(c.yielding_factor) + "\"/>\n";
+         "\" jitter=\"" + number(c.jitter) + "\"/>\n  <influence type=\"" + c.influence + "\"/>\n" +
+         formulation_xml(c);
 }
 
 inline std::string integrator_xml(const Case& c, double end_time, const std::string& damping) {

@@ -21,6 +21,9 @@ struct Case {
   double resolution = 8;
   double ratio = 3.015;               // m = delta / dx
   std::string influence = "constant";
+  // point (with the C_s penalty), bond_associated or bond_associated_points (the
+  // selective variant: volume change from the points); the last two take no C_s.
+  std::string formulation = "point";
   double stabilization = 0.5;         // C_s
   double yielding_factor = 1;         // factor on C_s where the material yields
   double jitter = 0;                  // fraction of dx

@@ -23,17 +23,26 @@ const char* kLoading =
     "<boundary type=\"body_force\" region=\"all\" acceleration=\"0.3 -9.81\"/>"
     "</boundary_conditions>\n";
 
-std::vector<double> run(int threads) {
+// A Drucker-Prager soil that yields under the loading, for the bond-associated runs.
+const char* kSoil = "cohesion=\"2e3\" residual_cohesion=\"1e3\" softening_modulus=\"-1e5\" friction_angle=\"30\" "
+                    "dilation_angle=\"5\" matching=\"plane_strain_non_associated\"";
+
+std::vector<double> run(int threads, bool bond_associated = false) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   testing::Environment env;
-  Scene scene = env.build(testing::block_scene(
-      2, {{"spacing", "0.02"}, {"stabilization", "0.5"}, {"jitter", "0.1"}, {"end_time", "0.02"}},
-      kLoading));
+  std::map<std::string, std::string> values = {
+      {"spacing", "0.02"}, {"stabilization", "0.5"}, {"jitter", "0.1"}, {"end_time", "0.02"}};
+  if (bond_associated)
+    values.insert({{"correspondence", "type=\"bond_associated\""}, {"plugin", "drucker_prager"},
+                   {"material", "drucker_prager"}, {"material_extra", kSoil}});
+  Scene scene = env.build(testing::block_scene(2, values, kLoading));
   const TemporaryDirectory dir("periporo_determinism");
   scene.simulation->run(dir.path());
   REQUIRE(scene.simulation->total_steps() > 20);
-  std::vector<double> state = scene.simulation->model.displacement;
-  state.insert(state.end(), scene.simulation->model.velocity.begin(), scene.simulation->model.velocity.end());
+  const Model& m = scene.simulation->model;
+  std::vector<double> state = m.displacement;
+  state.insert(state.end(), m.velocity.begin(), m.velocity.end());
+  for (const auto& mat : m.materials) state.insert(state.end(), mat.state.begin(), mat.state.end());
   return state;
 }
 }  // namespace
@@ -48,4 +57,11 @@ TEST_CASE("one and two threads give bitwise identical results, and so do repeate
   CHECK(moved > 1e-4);
   CHECK(one == two);  // exact equality, not a tolerance
   CHECK(two == again);
+}
+
+TEST_CASE("bond-associated plastic runs are bitwise identical on one and two threads") {
+  const auto one = run(1, true);
+  const auto two = run(2, true);
+  REQUIRE(one.size() == two.size());
+  CHECK(one == two);
 }

@@ -12,6 +12,9 @@
 #include <numbers>
 #include <random>
 
+#include "periporo/base/temporary_directory.hpp"
+#include "periporo/checkpoint/checkpoint.hpp"
+#include "periporo/interfaces/integrator.hpp"
 #include "periporo/simulation/model.hpp"
 #include "scene_fixture.hpp"
 
@@ -274,4 +277,43 @@ TEST_CASE("bond-associated: a yielded, prestressed block spun through 360 degree
       CHECK(worst < 1e-9 * size);
     }
   }
+}
+
+TEST_CASE("bond-associated: a restart from a checkpoint continues bit for bit, bond states included") {
+  const std::string loading =
+      "<regions><region name=\"top\"><box lower=\"-1 0.5\" upper=\"2 1\"/></region>"
+      "<region name=\"bottom\"><box lower=\"-1 -1\" upper=\"2 0.1\"/></region></regions>\n"
+      "<boundary_conditions>"
+      "<boundary type=\"prescribed_velocity\" region=\"top\" component=\"y\" value=\"-0.5\"/>"
+      "<boundary type=\"prescribed_displacement\" region=\"bottom\" component=\"y\" value=\"0\"/>"
+      "<boundary type=\"prescribed_displacement\" region=\"bottom\" component=\"x\" value=\"0\"/>"
+      "</boundary_conditions>\n";
+  const std::string xml = testing::block_scene(
+      2, {{"correspondence", kBondPoints}, {"plugin", "drucker_prager"}, {"material", "drucker_prager"},
+          {"bulk", "3.8e6"}, {"shear", "2.2e6"}, {"material_extra", kYieldingSoil}, {"spacing", "0.05"},
+          {"upper", "1 0.6"}},
+      loading);
+  testing::Environment env;
+  Scene first = env.build(xml);
+  Model& m = first.simulation->model;
+  const double dt = first.simulation->time_step;
+  first.simulation->integrator->initialize(m);
+  for (int n = 0; n < 200; ++n) first.simulation->integrator->step(m, dt);
+  double yielded = 0;
+  for (Size q = 0; q < m.materials[0].integration_points.size(); ++q)
+    yielded += m.materials[0].state[q * m.materials[0].state_stride + 8];
+  REQUIRE(yielded > 0);  // plastic bond states are part of what is restored
+  const TemporaryDirectory scratch("periporo_bond_associated");
+  write_checkpoint(*first.simulation, xml, scratch.path() / "checkpoint.h5");
+  Scene second = env.build(xml);
+  Model& r = second.simulation->model;
+  restore_checkpoint(*second.simulation, scratch.path() / "checkpoint.h5");
+  for (int n = 0; n < 20; ++n) {
+    first.simulation->integrator->step(m, dt);
+    second.simulation->integrator->step(r, dt);
+  }
+  CHECK(r.displacement == m.displacement);
+  CHECK(r.velocity == m.velocity);
+  CHECK(r.materials[0].state == m.materials[0].state);
+  CHECK(r.bond_integration.piola_stress == m.bond_integration.piola_stress);
 }

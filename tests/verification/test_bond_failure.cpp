@@ -23,7 +23,10 @@ struct Pull {
   Size broken = 0;
 };
 
-std::string bar_scene(double speed, double critical_stretch) {
+const char* const kBondAssociated = "type=\"bond_associated\"";
+
+// formulation: "" for the point formulation (C_s 0.5), or <correspondence> attributes.
+std::string bar_scene(double speed, double critical_stretch, const std::string& formulation = "") {
   const std::string extra =
       "<bond_failure critical_stretch=\"" + std::to_string(critical_stretch) + "\"/>\n"
       "<regions>\n"
@@ -38,12 +41,13 @@ std::string bar_scene(double speed, double critical_stretch) {
       "</boundary_conditions>\n";
   // Bar 0 <= x <= 1 plus two-horizon layers (0.35 m at dx = 0.05) at both ends.
   return testing::block_scene(
-      2, {{"lower", "-0.35 0"}, {"upper", "1.35 0.2"}, {"spacing", "0.05"}, {"stabilization", "0.5"}}, extra);
+      2, {{"lower", "-0.35 0"}, {"upper", "1.35 0.2"}, {"spacing", "0.05"}, {"stabilization", "0.5"},
+          {"correspondence", formulation}}, extra);
 }
 
-Pull pull(double speed, double critical_stretch, double end_time) {
+Pull pull(double speed, double critical_stretch, double end_time, const std::string& formulation = "") {
   testing::Environment env;
-  Scene scene = env.build(bar_scene(speed, critical_stretch));
+  Scene scene = env.build(bar_scene(speed, critical_stretch, formulation));
   Simulation& sim = *scene.simulation;
   Model& m = sim.model;
   std::vector<Index> right;
@@ -70,11 +74,13 @@ Pull pull(double speed, double critical_stretch, double end_time) {
 }  // namespace
 
 TEST_CASE("a bar pulled past the critical stretch breaks and unloads") {
+  for (const std::string formulation : {"", kBondAssociated}) {
   const double sc = 0.01;
   // The bar breaks at t ~ 0.06 s; the free pieces then ring with a period of about
   // 4 L / c_p = 0.13 s, so the mean load is taken over t = 0.3-0.7 s (three periods).
-  const Pull p = pull(0.1, sc, 0.7);
-  INFO("first break at strain " << p.first_break_strain << ", peak force " << p.peak_force
+  const Pull p = pull(0.1, sc, 0.7, formulation);
+  INFO("formulation " << (formulation.empty() ? "point" : formulation) << ": "
+       << "first break at strain " << p.first_break_strain << ", peak force " << p.peak_force
                                 << " N/m, mean force after t = 0.3 s " << p.late_mean_force
                                 << " N/m, broken bond directions " << p.broken);
   REQUIRE(p.broken > 0);
@@ -85,17 +91,22 @@ TEST_CASE("a bar pulled past the critical stretch breaks and unloads") {
   CHECK(p.first_break_strain < 1.05 * sc);
   // Cut through: the pieces ring (undamped) but carry no mean load.
   CHECK(std::abs(p.late_mean_force) < 0.02 * p.peak_force);
+  }
 }
 
 TEST_CASE("a bar compressed as far breaks no bond") {
-  const Pull p = pull(-0.1, 0.01, 0.2);
-  INFO("broken bond directions " << p.broken);
-  CHECK(p.broken == 0);
+  for (const std::string formulation : {"", kBondAssociated}) {
+    const Pull p = pull(-0.1, 0.01, 0.2, formulation);
+    INFO("formulation " << formulation << ": broken bond directions " << p.broken);
+    CHECK(p.broken == 0);
+  }
 }
 
 TEST_CASE("broken bonds survive a checkpoint and restart") {
+  for (const std::string formulation : {"", kBondAssociated}) {
+  INFO("formulation " << (formulation.empty() ? "point" : formulation));
   testing::Environment env;
-  const std::string xml = bar_scene(0.1, 0.01);
+  const std::string xml = bar_scene(0.1, 0.01, formulation);
   Scene first = env.build(xml);
   Model& m = first.simulation->model;
   first.simulation->integrator->initialize(m);
@@ -114,4 +125,7 @@ TEST_CASE("broken bonds survive a checkpoint and restart") {
   first.simulation->integrator->step(m, first.simulation->time_step);
   second.simulation->integrator->step(r, second.simulation->time_step);
   CHECK(r.displacement == m.displacement);
+  CHECK(r.bond_integration.weight == m.bond_integration.weight);
+  CHECK(r.bond_integration.piola_stress == m.bond_integration.piola_stress);
+  }
 }
