@@ -3,7 +3,8 @@
 // and width, second-order work in the bands, wall time. The figures of
 // docs/examples/shear_bands.md come from this program.
 //
-// usage: shear_bands_study [resolution|stabilization|bifurcation [CSV]|timing|single SPACING COEFFICIENT [YIELDING_FACTOR [MODULUS]]]
+// usage: shear_bands_study [resolution|stabilization|bifurcation [CSV]|timing|single SPACING COEFFICIENT [YIELDING_FACTOR [MODULUS]]
+//                          |bond_associated [SPACING [bond|points]]]
 #include <tbb/global_control.h>
 
 #include <chrono>
@@ -89,6 +90,13 @@ int main(int argc, char** argv) {
     print_header();
     print_row(shear_bands::run_example(std::atof(argv[2]), std::atof(argv[3]), 1.025, true,
                                        argc >= 5 ? std::atof(argv[4]) : 1.0, argc == 6 ? argv[5] : "elastic"));
+  } else if (what == "bond_associated" && argc <= 4) {
+    // The bond-associated formulation (no stabilisation): at dx (default 0.025), volume bond or points.
+    const double dx = argc >= 3 ? std::atof(argv[2]) : 0.025;
+    const std::string volume = argc == 4 ? argv[3] : "bond";
+    print_header();
+    print_row(shear_bands::run_example(dx, 0, 1.025, true, 1, "elastic", 0.25,
+                                       "type=\"bond_associated\" volume=\"" + volume + "\""));
   } else if (what == "resolution") {
     print_header();
     for (double dx : {0.05, 0.025, 0.0125}) print_row(shear_bands::run_example(dx, 0.005, 1.025));
@@ -105,7 +113,7 @@ int main(int argc, char** argv) {
                   res.points, threads, res.wall_seconds);
     }
   } else {
-    std::fprintf(stderr, "usage: shear_bands_study [resolution|stabilization|bifurcation [CSV]|timing|single DX C [YF [MODULUS]]]\n");
+    std::fprintf(stderr, "usage: shear_bands_study [resolution|stabilization|bifurcation [CSV]|timing|single DX C [YF [MODULUS]]|bond_associated [DX [bond|points]]]\n");
     return 2;
   }
   return 0;

@@ -29,6 +29,7 @@ struct Case {
   double jitter = 0;                  // fraction of dx
   double poisson = 0.3;
   double safety = 0.5;                // time step = safety x stable estimate
+  bool soil_strength_footing = false;  // strip footing: footing points of the soil's material
 };
 
 struct Outcome {

@@ -3,7 +3,10 @@
 // rigid footing of width B = 1 m (a two-horizon block of points above the surface, both
 // displacement components prescribed) pushed down 0.04 B on a smooth ramp over 0.5 s
 // (about 20 transit times of a P-wave across the 5 B x 3 B domain); rollers on the
-// sides, a fixed base. Limit pressure q_u = (2 + pi) c; the measured value is the mean
+// sides, a fixed base. With Case::soil_strength_footing the footing's points are the
+// soil's material (the bonds that cross the interface then yield like the soil's: a
+// rough interface of adhesion c, as in Prandtl's solution; an elastic footing's half of
+// those bonds never yields and adds strength inside a horizon of the edge). Limit pressure q_u = (2 + pi) c; the measured value is the mean
 // footing pressure (support reaction / B) at the end.
 #include <cmath>
 
@@ -19,7 +22,7 @@ Outcome strip_footing(const Case& c) {
   <plugins><plugin name="elastic"/><plugin name="drucker_prager"/></plugins>
 {discretization}  <materials>
     <material name="clay" type="drucker_prager" density="1000" youngs_modulus="1e7" poisson_ratio="{nu}" cohesion="{c}" a1="0" a2="1.7320508075688772" a3="0"/>
-    <material name="footing" type="linear_elastic" density="1000" youngs_modulus="1e7" poisson_ratio="{nu}"/>
+    <material name="footing" type="{footing_type}" density="1000" youngs_modulus="1e7" poisson_ratio="{nu}"{footing_strength}/>
   </materials>
   <bodies>
     <body material="footing"><box lower="{fl} 0" upper="{fr} {layer}"/></body>
@@ -39,7 +42,9 @@ Outcome strip_footing(const Case& c) {
   </boundary_conditions>
 {integrator}</periporo>
 )", {{"discretization", discretization_xml(c, dx)}, {"integrator", integrator_xml(c, T, "adaptive")},
-     {"nu", number(c.poisson)}, {"c", number(cohesion)}, {"fl", number(-B / 2)}, {"fr", number(B / 2)},
+     {"nu", number(c.poisson)}, {"c", number(cohesion)},
+     {"footing_type", c.soil_strength_footing ? "drucker_prager" : "linear_elastic"},
+     {"footing_strength", c.soil_strength_footing ? " cohesion=\"" + number(cohesion) + "\" a1=\"0\" a2=\"1.7320508075688772\" a3=\"0\"" : ""}, {"fl", number(-B / 2)}, {"fr", number(B / 2)},
      {"layer", number(layer)}, {"top", number(layer + 1)}, {"left", number(-W / 2 - layer)},
      {"right", number(W / 2 + layer)}, {"bottom", number(-H - layer)}, {"left_out", number(-W / 2 - layer - 1)},
      {"right_out", number(W / 2 + layer + 1)}, {"bottom_out", number(-H - layer - 1)}, {"wl", number(-W / 2)},

@@ -7,6 +7,7 @@
 //        verification_study PROBLEM --single RESOLUTION [--ratio M] [--stabilization C]
 //                           [--influence W] [--jitter J] [--poisson NU] [--safety S]
 //                           [--yielding-factor F] [--formulation point|bond_associated|bond_associated_points]
+//                           [--soil-strength-footing]
 //   PROBLEM: cantilever lame_cylinder hill_cylinder strip_footing geostatic_column
 //            wave_speed (default: all); --quick: the coarse levels only; --single: one
 //            run of the given case.
@@ -70,6 +71,7 @@ int main(int argc, char** argv) {
     else if (std::strcmp(argv[k], "--safety") == 0) one.safety = value();
     else if (std::strcmp(argv[k], "--influence") == 0 && k + 1 < argc) one.influence = argv[++k];
     else if (std::strcmp(argv[k], "--formulation") == 0 && k + 1 < argc) one.formulation = argv[++k];
+    else if (std::strcmp(argv[k], "--soil-strength-footing") == 0) one.soil_strength_footing = true;
     else if (std::strcmp(argv[k], "--csv") == 0 && k + 1 < argc) csv_file = argv[++k];
     else if (problems().count(argv[k])) selected.push_back(argv[k]);
     else {

@@ -6,7 +6,9 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "examples/shear_bands/band_analysis.hpp"
 #include "examples/shear_bands/bifurcation.hpp"
@@ -42,25 +44,44 @@ inline std::vector<BiaxialSample> scene_biaxial_localization(long steps) {
   return biaxial_localization(*scene.simulation->model.materials.front().model, 1e5, -0.2, steps);
 }
 
+// The scene's text with its <stabilization> replaced by a <correspondence> element of
+// these attributes (the bond-associated formulation takes no stabilisation).
+inline std::string scene_with_formulation(const std::filesystem::path& file, const std::string& attributes) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  const auto begin = xml.find("<stabilization");
+  if (begin == std::string::npos) throw std::runtime_error(file.string() + " has no <stabilization>");
+  const auto end = xml.find("/>", begin);
+  return xml.replace(begin, end + 2 - begin, "<correspondence " + attributes + "/>");
+}
+
+// formulation: "point" (with the stabilisation arguments) or the attributes of a
+// <correspondence> element (e.g. type="bond_associated"), which ignore them.
 inline RunResult run_example(double spacing, double stabilization, double end_time, bool analyse_result = true,
                              double yielding_factor = 1, const std::string& modulus = "elastic",
-                             double formation_displacement = 0.25) {
+                             double formation_displacement = 0.25, const std::string& formulation = "point") {
   Registry registry = Registry::with_builtins();
   PluginLoader plugins({PERIPORO_TEST_PLUGIN_DIR});
   const double layer = 2 * 3.015 * spacing;
+  const bool point = formulation == "point";
   SceneOptions options;
-  options.overrides = {"discretization.spacing=" + number(spacing),
-                       "stabilization.coefficient=" + number(stabilization),
-                       "stabilization.yielding_factor=" + number(yielding_factor),
-                       "stabilization.modulus=" + modulus,
+  if (point)
+    options.overrides = {"stabilization.coefficient=" + number(stabilization),
+                         "stabilization.yielding_factor=" + number(yielding_factor),
+                         "stabilization.modulus=" + modulus};
+  options.overrides.insert(options.overrides.end(), {"discretization.spacing=" + number(spacing),
                        "integrator.end_time=" + number(end_time),
                        "bodies/body[specimen]/box.lower=0 " + number(-layer),
                        "bodies/body[specimen]/box.upper=1 " + number(2 + layer),
                        // the confining pressure acts on exactly one column of points
                        "regions/region[left_side]/box.upper=" + number(spacing) + " 2",
-                       "regions/region[right_side]/box.lower=" + number(1 - spacing) + " 0"};
-  Scene scene = build_scene_from_file(std::filesystem::path(PERIPORO_SOURCE_DIR) / "examples/shear_bands/shear_bands.xml",
-                                      registry, plugins, options);
+                       "regions/region[right_side]/box.lower=" + number(1 - spacing) + " 0"});
+  const auto file = std::filesystem::path(PERIPORO_SOURCE_DIR) / "examples/shear_bands/shear_bands.xml";
+  Scene scene = point ? build_scene_from_file(file, registry, plugins, options)
+                      : build_scene_from_text(scene_with_formulation(file, formulation), file.string(), registry,
+                                              plugins, options);
   Simulation& sim = *scene.simulation;
   const Model& m = sim.model;
   std::vector<Index> top;
@@ -68,7 +89,7 @@ inline RunResult run_example(double spacing, double stabilization, double end_ti
     if (m.reference_position[2 * i + 1] > 2.0) top.push_back(static_cast<Index>(i));
   RunResult result;
   result.spacing = spacing;
-  result.stabilization = stabilization;
+  result.stabilization = point ? stabilization : 0.0;
   result.points = m.point_count();
   const TemporaryDirectory scratch("periporo_shear_bands");
   const auto& dir = scratch.path();
