@@ -86,6 +86,11 @@ TEST_CASE("bond-associated: an affine motion gives every bond the imposed F, and
         INFO("D=" << D << " " << formulation << " jitter=" << jitter << ": |F_b - F| " << F_error
                   << ", interior |L| delta / |P| " << worst << " over " << interior << " points");
         CHECK(F_error < 1e-12 * F0.norm());
+        // Every bond carries the same stress, so the point averages (theory 3.5) are it too.
+        double P_error = 0;
+        for (const Mat3& Pi : m.piola_stress)
+          P_error = std::max(P_error, (Pi - m.bond_integration.piola_stress.front()).norm());
+        CHECK(P_error < 1e-12 * P);
         CHECK(interior > 0);
         // On a jittered lattice the bond quadrature is not linearly consistent either
         // (docs/verification.md, bond-associated: 0.5 at jitter 0.3, the point formulation 0.2).
@@ -261,6 +266,12 @@ TEST_CASE("bond-associated: a yielded, prestressed block spun through 360 degree
       for (Size q = 0; q < m.materials[0].integration_points.size(); ++q)
         yielded += m.materials[0].state[q * m.materials[0].state_stride + 8];
       REQUIRE(yielded == static_cast<double>(m.bond_integration.size()));  // every bond flows
+      // Material outputs per point are family averages of identical bond values (theory 3.5).
+      std::vector<double> local(m.materials[0].integration_points.size()), averaged(m.point_count(), 0.0);
+      m.materials[0].model->evaluate_output(m.material_batch(0), 0, local.data());
+      m.material_output(0, 0, averaged);
+      REQUIRE(local.front() > 1e-3);  // a plastic strain, not zero
+      for (double v : averaged) CHECK(std::abs(v - local.front()) < 1e-12 * local.front());
       const std::vector<Mat3> tau0 = bond_kirchhoff(m);
       double worst = 0, size = 0;
       for (const Mat3& t : tau0) size = std::max(size, t.norm());
