@@ -17,7 +17,7 @@ BondKinematics<D> bond_kinematics(const Model& m, Size p) {
   BondKinematics<D> k;
   k.xi = vec_at<D>(m.reference_position.data(), j) - vec_at<D>(m.reference_position.data(), i);
   const Vec<D> Y = vec_at<D>(m.position.data(), j) - vec_at<D>(m.position.data(), i);
-  k.average = 0.25 * (m.deformation_gradient[i].template topLeftCorner<D, D>() +
+  k.average = 0.5 * (m.deformation_gradient[i].template topLeftCorner<D, D>() +
                      m.deformation_gradient[j].template topLeftCorner<D, D>());
   k.bond = k.average + (Y - k.average * k.xi) * k.xi.transpose() / k.xi.squaredNorm();
   return k;
