@@ -1,4 +1,4 @@
-// Cantilever (numerics.md 7.7). Plane strain, small-strain linear elasticity, L = 10 m,
+// Cantilever (docs/theory.md 8.7). Plane strain, small-strain linear elasticity, L = 10 m,
 // h = 1 m, E = 10 MPa, end shear P = 100 N/m as a traction on the end column of points,
 // clamped by a two-horizon layer held at u = 0. Timoshenko:
 //   w = P L^3 / (3 E' I) + P L / (kappa mu A), E' = E / (1 - nu^2), I = h^3/12, A = h,

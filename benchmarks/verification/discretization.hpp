@@ -27,7 +27,7 @@ inline std::string integrator_xml(const Case& c, double end_time, const std::str
          "\" end_time=\"" + number(end_time) + "\" damping=\"" + damping + "\"/>\n";
 }
 
-// Thickness of a prescribed-motion layer: two horizons (numerics.md 5.1), rounded up to
+// Thickness of a prescribed-motion layer: two horizons (docs/theory.md 6.1), rounded up to
 // whole cells so that the physical boundary falls on a cell face.
 inline double layer_thickness(const Case& c, double spacing) {
   return std::ceil(2 * c.ratio) * spacing;

@@ -1,4 +1,4 @@
-// Geostatic column (numerics.md 7.9, 5.4): 1 m wide, H = 10 m, rho = 2000 kg/m^3,
+// Geostatic column (docs/theory.md 8.9, 6.4): 1 m wide, H = 10 m, rho = 2000 kg/m^3,
 // g = 9.81, K0 = 0.5, stiff Drucker-Prager soil (phi = 30 deg, c = 50 kPa: elastic
 // throughout); K0 initial stress, gravity, rollers (two-horizon layers held at u_x = 0)
 // on both sides, fixed base. After equilibration (adaptive damping) the interior must

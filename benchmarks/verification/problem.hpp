@@ -1,4 +1,4 @@
-// The verification problems of numerics.md section 7 with analytic answers. Each
+// The verification problems of docs/theory.md 8 with analytic answers. Each
 // problem builds its scene through the public scene path (XML text, the same as
 // `periporo run`), runs it and compares one measured quantity with the analytic value.
 // Used by the study program (benchmarks/verification/verification_study.cpp) and the

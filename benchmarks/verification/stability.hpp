@@ -1,4 +1,4 @@
-// Numerical stability stress tests (issue 6, numerics.md 4.2 and 2): the empirical
+// Numerical stability stress tests (issue 6, docs/theory.md 5.2 and 2.2): the empirical
 // stability limit of the time step against the program's estimate, the exact linear
 // limit 2 / omega_max from power iteration, zero-energy-mode growth with and without
 // stabilisation, long-run energy drift, large compression and extension, and

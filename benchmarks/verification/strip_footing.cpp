@@ -1,4 +1,4 @@
-// Prandtl strip footing (numerics.md 7.6): plane strain, weightless von Mises soil
+// Prandtl strip footing (docs/theory.md 8.6): plane strain, weightless von Mises soil
 // (Drucker-Prager a1 = 0, a2 = sqrt 3, a3 = 0: k = c), c = 10 kPa, E = 10 MPa; rough
 // rigid footing of width B = 1 m (a two-horizon block of points above the surface, both
 // displacement components prescribed) pushed down 0.04 B on a smooth ramp over 0.5 s

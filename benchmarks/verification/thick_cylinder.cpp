@@ -1,11 +1,11 @@
-// Thick-walled cylinder (numerics.md 7.8): the full annulus a = 1 m <= r <= b = 2 m in
+// Thick-walled cylinder (docs/theory.md 8.8): the full annulus a = 1 m <= r <= b = 2 m in
 // plane strain with a follower pressure p on the one-cell ring at r = a (radial normals).
 // No symmetry constraints are needed; the load is self-equilibrated.
 //  - Lame (small-strain linear elasticity): sigma_r = A - B/r^2, sigma_t = A + B/r^2,
 //    A = p a^2/(b^2 - a^2), B = p a^2 b^2/(b^2 - a^2).
 //  - Hill (von Mises = Drucker-Prager with a1 = 0, a2 = sqrt 3, k = c): the plastic zone
 //    a <= r <= rho with p = k (1 - rho^2/b^2 + 2 ln(rho/a)) (exact for Tresca; close for
-//    von Mises with compressible elasticity, numerics.md 9.7).
+//    von Mises with compressible elasticity, docs/theory.md 8.8).
 #include <cmath>
 
 #include "discretization.hpp"

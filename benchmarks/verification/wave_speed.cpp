@@ -1,4 +1,4 @@
-// P-wave speed (numerics.md 7.4): a smooth velocity pulse (Gaussian, standard deviation
+// P-wave speed (docs/theory.md 8.4): a smooth velocity pulse (Gaussian, standard deviation
 // s = 1 m) in a strip 30 m long and six cells high, laterally constrained (u_y = 0
 // everywhere: uniaxial strain), elastic, undamped. It splits into two pulses moving at
 // c_p = sqrt((K + 4G/3)/rho); the right-moving centroid (weighted by v_x^2) is tracked

@@ -50,7 +50,7 @@ PERIPORO_MULTIVERSION void update_batch(const StressUpdate& batch, const Paramet
 }
 
 // sqrt(2/3) |dev E^p| with E^p = ln(C^p)/2, C^p = F^T (b^e)^-1 F: the path-independent
-// equivalent plastic shear strain (numerics.md 3.8). Relative to an initial state
+// equivalent plastic shear strain (docs/theory.md 4.5). Relative to an initial state
 // F^p_0 = (b^e_0)^-1/2: C^p = (b^e_0)^1/2 F^T (b^e)^-1 F (b^e_0)^1/2.
 double equivalent_plastic_shear_strain(const Mat3& F, const Mat3& be, const Mat3& be0) {
   Mat3 Cp = F.transpose() * be.inverse() * F;
@@ -89,7 +89,7 @@ void DruckerPrager::initialize_state(double* state, Size count) const {
   }
 }
 
-// numerics.md 5.4: principal elastic log strains eps_A = p0/(3K) + (tau_A - p0)/(2 mu),
+// docs/theory.md 6.4: principal elastic log strains eps_A = p0/(3K) + (tau_A - p0)/(2 mu),
 // b^e_0 = sum exp(2 eps_A) e_A (x) e_A; the stress must lie inside the initial cone.
 std::string DruckerPrager::set_initial_stress(double* s, const Mat3& kirchhoff) const {
   Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (kirchhoff + kirchhoff.transpose()));

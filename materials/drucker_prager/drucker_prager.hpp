@@ -1,5 +1,5 @@
 // Finite-strain Drucker-Prager plasticity with cohesion softening (paper eqs. 6-8,
-// 16-22; numerics.md 3): F = Fe Fp, Hencky elasticity in principal logarithmic strains,
+// 16-22; docs/theory.md 4): F = Fe Fp, Hencky elasticity in principal logarithmic strains,
 // trial b^e = f b^e_n f^T with f = F_{n+1} F_n^-1, return map on the cone or apex,
 // b^e update on the trial axes, P = tau F^-T. Plane strain and 3D (the update is always
 // three-dimensional; in plane strain F33 = 1).
@@ -12,7 +12,7 @@ namespace periporo::drucker_prager {
 // Per-point state: b^e (6 components xx yy zz xy yz xz), zeta, plastic volumetric
 // strain ln J^p, yielded flag of the last step, and the initial b^e_0 (identity unless
 // an initial stress was set): plastic strains are reported relative to it
-// (numerics.md 10.3).
+// (docs/theory.md 4.5).
 enum StateSlot : Size {
   be_xx, be_yy, be_zz, be_xy, be_yz, be_xz, zeta, volumetric, yielded,
   be0_xx, be0_yy, be0_zz, be0_xy, be0_yz, be0_xz, state_slots

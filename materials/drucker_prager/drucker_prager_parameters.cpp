@@ -43,7 +43,7 @@ periporo::ParameterSchema schema() {
       .optional();
   s.real("dilation_angle", "deg", "Dilation angle psi <= phi.").at_least(0).less_than(90).optional();
   s.choice("matching", {"plane_strain_associated", "plane_strain_non_associated", "outer_cone", "inner_cone"},
-           "How the cone matches Mohr-Coulomb (numerics.md 3.7): exact plane-strain collapse for "
+           "How the cone matches Mohr-Coulomb (docs/theory.md 4.4): exact plane-strain collapse for "
            "associated or non-associated flow, or through the compressive (outer) or tensile "
            "(inner) meridians.")
       .optional();
@@ -92,7 +92,7 @@ Parameters parameters_from(const periporo::Parameters& p) {
   out.h = p.real("softening_modulus");
   if (out.cr > out.c0) p.fail("residual_cohesion", "must not exceed cohesion (c_r <= c0)");
   // The local return-map problem has a unique solution only if the consistency
-  // equation is monotone: 3G + K a1 a3 + a2 h > 0 (numerics.md 3.4, 10.5).
+  // equation is monotone: 3G + K a1 a3 + a2 h > 0 (docs/theory.md 4.3, 4.3).
   const double denominator = 3 * out.elastic.shear + out.elastic.bulk * out.a1 * out.a3 +
                              out.a2 * std::min(out.h, 0.0);
   if (!(denominator > 0)) {

@@ -1,4 +1,4 @@
-// Parameters of the Drucker-Prager model (numerics.md 3.3, 3.7): the yield function
+// Parameters of the Drucker-Prager model (docs/theory.md 4.3, 4.4): the yield function
 // F = q + a1 p - a2 c(zeta), the plastic potential G = q + a3 p, and linear cohesion
 // softening c = max(c_r, c0 + h zeta) with zeta the accumulated plastic multiplier
 // (= equivalent plastic shear strain on the cone, variant A). Tension positive: the cone

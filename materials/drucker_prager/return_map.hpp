@@ -1,4 +1,4 @@
-// The Drucker-Prager return map in principal logarithmic strains (numerics.md 3.2-3.5).
+// The Drucker-Prager return map in principal logarithmic strains (docs/theory.md 4.2-4.3).
 // For isotropic elasticity and yield function, the exponential-map update of b^e is
 // additive in principal log strains on the trial axes, so the small-strain algorithm
 // applies with strains -> log strains and stress -> Kirchhoff stress.

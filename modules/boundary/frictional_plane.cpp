@@ -1,4 +1,4 @@
-// A rigid plane with Coulomb friction, treated kinematically (numerics.md 5.3, in the
+// A rigid plane with Coulomb friction, treated kinematically (docs/theory.md 6.3, in the
 // style of Bardenhagen et al. 2000): a point whose gap g = (x - x_b).n - r0 closes is
 // put back on the plane, its approaching normal velocity is removed (Delta v_n = -v_n)
 // and its tangential velocity is reduced by at most mu |Delta v_n|: it sticks when

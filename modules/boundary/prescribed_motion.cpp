@@ -1,4 +1,4 @@
-// Prescribed velocity or displacement of one component on a region (numerics.md 5.1):
+// Prescribed velocity or displacement of one component on a region (docs/theory.md 6.1):
 // a volume constraint on a layer of points. For correspondence the layer should be 2
 // horizons thick so that the layer points next to the body have complete families.
 #include "periporo/base/registry.hpp"

@@ -1,7 +1,7 @@
 // Short-range contact between points that are not bonded (never were, or whose bond
 // broke): pieces that have separated neither stick together nor pass through each
 // other. A penalty repulsion acts on every such pair closer than the contact radius r_c
-// (Peridigm's short-range force, numerics.md 5.3):
+// (Peridigm's short-range force, docs/theory.md 6.3):
 //   b_i += (k / delta) (r_c - |y_ij|) (y_i - y_j)/|y_ij| V_j,   y = current positions,
 // with k = stiffness_factor x the bond micromodulus c of the stable-time-step estimate
 // (c = 8 M / (pi delta^3) in 2D, 10 M / (pi delta^4) in 3D): with factor 1 a contact

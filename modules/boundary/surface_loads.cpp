@@ -1,5 +1,5 @@
 // Loads on a surface layer, applied as a body force in the outermost layer of points
-// (numerics.md 5.2): b = t / h with h the layer thickness (default dx), plus a body
+// (docs/theory.md 6.2): b = t / h with h the layer thickness (default dx), plus a body
 // force such as gravity.
 //  - traction: dead load per reference area;
 //  - pressure: follows the deformed surface; by Nanson's formula n da = J F^-T N dA, the

@@ -1,4 +1,4 @@
-// Second-order work (numerics.md 6): the instability indicator of Hill, in its local
+// Second-order work (docs/theory.md 7): the instability indicator of Hill, in its local
 // finite-strain form W2 = dP : dF and its nonlocal (state-based) form
 //   W2_nl,i = sum_j dT_ij . dY_ij beta V_j = dP_i : dF_i + G_i sum_j w_ij |dz_ij|^2,
 // the stabilisation part reported separately since it can only raise W2; and the

@@ -1,4 +1,4 @@
-// Influence functions omega(r) (numerics.md 1.2). Only the shape matters for the plain
+// Influence functions omega(r) (docs/theory.md 1.1). Only the shape matters for the plain
 // correspondence force; the stabilisation term is linear in omega.
 #include <cmath>
 

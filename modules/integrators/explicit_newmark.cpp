@@ -1,13 +1,13 @@
 // Explicit Newmark (beta = 0, gamma = 1/2), written as velocity Verlet kick-drift-kick
-// (numerics.md 4.1), with optional damping:
+// (docs/theory.md 5.1), with optional damping:
 //  - mass: mass-proportional viscous damping -alpha rho v in the centred form of
-//    numerics.md 4.3 / 10.1 (the second half-kick is implicit in v, so the scheme stays
+//    docs/theory.md 5.3 / 10.1 (the second half-kick is implicit in v, so the scheme stays
 //    second order and explicit);
 //  - local: Cundall's non-viscous damping -alpha |f| sign(v) per component, evaluated
 //    with the half-step velocity (quasi-static use only);
 //  - adaptive: mass-proportional damping whose coefficient follows the lowest active
 //    frequency, alpha = 2 omega, omega^2 the Rayleigh quotient of the local diagonal
-//    stiffness -(a_{n+1} - a_n)/(u_{n+1} - u_n) (numerics.md 4.3, adaptive dynamic
+//    stiffness -(a_{n+1} - a_n)/(u_{n+1} - u_n) (docs/theory.md 5.3, adaptive dynamic
 //    relaxation with the physical masses): near-critical damping of the slowest mode,
 //    for reaching static equilibrium (geostatic states, verification problems).
 #include <cmath>
@@ -156,7 +156,7 @@ class ExplicitNewmark final : public Integrator {
     return f;
   }
 
-  // Trapezoidal work of the external forces over the step (numerics.md 4.2 diagnostic).
+  // Trapezoidal work of the external forces over the step (docs/theory.md 5.2 diagnostic).
   static void account_external_work(Model& m, const std::vector<double>& u_old) {
     std::vector<double> f = external_force(m);
     const Size D = static_cast<Size>(m.dimension);

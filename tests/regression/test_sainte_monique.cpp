@@ -51,7 +51,7 @@ TEST_CASE("Sainte-Monique: the slope after equilibration is geostatic and at res
     const double x = m.reference_position[2 * i], y = m.reference_position[2 * i + 1];
     const double depth = top - y;
     // The interior: 2 horizons from the ground and from the base (the support there acts
-    // on the bottom row only; numerics.md 5.1: a nonlocal skin needs 2 delta).
+    // on the bottom row only; docs/theory.md 6.1: a nonlocal skin needs 2 delta).
     if (x < 50 || x > 250 || depth < 2 * m.horizon || y < 2 * m.horizon) continue;
     const Mat3 F = m.deformation_gradient[i];
     const Mat3 sigma = m.piola_stress[i] * F.transpose() / F.determinant();

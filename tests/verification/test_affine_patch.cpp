@@ -1,4 +1,4 @@
-// Affine patch test (numerics.md 7.1): for x = F0 X + c the nonlocal deformation
+// Affine patch test (docs/theory.md 8.1): for x = F0 X + c the nonlocal deformation
 // gradient equals F0 at every point (interior and boundary, any influence function and
 // partial-volume rule, regular or jittered lattice), and on a uniform lattice the
 // internal force of interior points vanishes to round-off.

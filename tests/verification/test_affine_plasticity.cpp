@@ -1,5 +1,5 @@
 // A PD block driven affinely through a plastic history reproduces the material-point
-// driver at every point (numerics.md 7.5 a): the coupling of F, the stress update and
+// driver at every point (docs/theory.md 8.5 a): the coupling of F, the stress update and
 // the state storage is exact, whatever the horizon or the influence function.
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
 // Drucker-Prager at a single material point against closed-form solutions
-// (numerics.md 7.5 b, 3.7, 3.8) and invariances.
+// (docs/theory.md 8.5 b, 3.7, 3.8) and invariances.
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
@@ -50,7 +50,7 @@ void consolidate(MaterialPoint& mp, std::array<bool, 3> free, int steps = 20) {
   }
 }
 
-// a1, a2, a3 of the outer cone (numerics.md 3.7), computed here independently.
+// a1, a2, a3 of the outer cone (docs/theory.md 4.4), computed here independently.
 struct Cone {
   double a1, a2, a3;
 };

@@ -1,4 +1,4 @@
-// Coulomb friction against a rigid plane (numerics.md 5.3, issue 5): an elastic block
+// Coulomb friction against a rigid plane (docs/theory.md 6.3, issue 5): an elastic block
 // resting on a horizontal frictional plane under gravity tilted by theta (equivalent to
 // an inclined base) slides with a = g (sin theta - mu cos theta) when tan theta > mu and
 // sticks when tan theta < mu. The block is stiff, so its centre of mass moves like a

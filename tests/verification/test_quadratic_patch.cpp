@@ -1,4 +1,4 @@
-// Quadratic patch test (numerics.md 7.2) and the partial-stress identity (1.7 item 2).
+// Quadratic patch test (docs/theory.md 8.2) and the partial-stress identity (1.7 item 2).
 #include <catch2/catch.hpp>
 
 #include <random>

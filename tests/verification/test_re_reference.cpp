@@ -1,4 +1,4 @@
-// Re-referencing after equilibration (numerics.md 5.4): a K0-stressed Drucker-Prager
+// Re-referencing after equilibration (docs/theory.md 6.4): a K0-stressed Drucker-Prager
 // column under gravity is brought to rest, then its deformed configuration becomes the
 // reference. The Kirchhoff stress must carry over exactly (tau = P F^T before, P at
 // F = 1 after), F becomes the identity, the reported plastic strain starts from zero,

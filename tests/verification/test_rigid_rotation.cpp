@@ -1,4 +1,4 @@
-// Rigid rotation (numerics.md 7.3): rotating the whole body by 90 degrees, in 10 or in
+// Rigid rotation (docs/theory.md 8.3): rotating the whole body by 90 degrees, in 10 or in
 // 1000 steps, leaves the Hencky stress at round-off relative to the modulus.
 #include <catch2/catch.hpp>
 

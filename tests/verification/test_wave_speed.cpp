@@ -1,4 +1,4 @@
-// Elastic wave speed (numerics.md 7.4): in a laterally constrained strip (u_y = 0
+// Elastic wave speed (docs/theory.md 8.4): in a laterally constrained strip (u_y = 0
 // everywhere: uniaxial strain) a smooth velocity pulse splits into two pulses that
 // travel at c_p = sqrt((K + 4G/3)/rho). The pulse is 4.5 horizons wide (standard
 // deviation), so dispersion (error ~ (k delta)^2) stays well under 1 %. Undamped, the

@@ -1,4 +1,4 @@
-// Hencky (logarithmic) isotropic elasticity in principal form (numerics.md 3.1):
+// Hencky (logarithmic) isotropic elasticity in principal form (docs/theory.md 4.1):
 //   psi = K/2 eps_v^2 + mu |dev eps|^2,   tau_A = K eps_v + 2 mu (eps_A - eps_v/3),
 // with eps_A = ln(lambda_A) the principal logarithmic strains of b = F F^T (or of b^e).
 // Shared by the elastic material and the elastic part of the plasticity models.

@@ -1,4 +1,4 @@
-// Correspondence force density in gather form (DESIGN.md 4, numerics.md 1.3 and 2.2).
+// Correspondence force density in gather form (docs/theory.md 2.1 and 2.2; docs/design.md, Data layout).
 //
 // The force state of point i on bond xi_ij is T_i = w_ij (Q_i xi_ij + G_i z_ij) with
 // Q_i = P_i K_i^-1 and the non-affine part z_ij = Y_ij - F_i xi_ij. Because

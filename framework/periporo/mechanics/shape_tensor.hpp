@@ -1,4 +1,4 @@
-// Shape tensor K_i = sum_j w_ij xi_ij (x) xi_ij (numerics.md 1.3) and its inverse.
+// Shape tensor K_i = sum_j w_ij xi_ij (x) xi_ij (docs/theory.md 1.2) and its inverse.
 #pragma once
 
 #include <vector>

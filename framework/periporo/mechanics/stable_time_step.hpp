@@ -1,4 +1,4 @@
-// Stable time step estimate for the explicit step (numerics.md 4.2): the Silling-Askari
+// Stable time step estimate for the explicit step (docs/theory.md 5.2): the Silling-Askari
 // bound dt_i = sqrt(2 rho_i / sum_j beta_ij V_j (c / |xi_ij| + omega_ij (G_i + G_j))),
 // with the bond micromodulus c matched to the P-wave modulus M of the point's material
 // (3D: c = 10 M / (pi delta^4); plane strain: c = 8 M / (pi delta^3); these reproduce the

@@ -123,7 +123,7 @@ ParameterSchema checkpoint() {
 ParameterSchema initial_stress() {
   ParameterSchema s;
   s.choice("type", {"geostatic"}, "geostatic: sigma_v = -rho g depth below the ground surface, "
-                                  "sigma_h = K0 sigma_v (numerics.md 5.4).");
+                                  "sigma_h = K0 sigma_v (docs/theory.md 6.4).");
   s.string("region", "Region whose points start stressed ('all' for every point).").default_value("all");
   s.real_list("surface", "m", "Ground surface: one height (level ground), or 'x1 H1; x2 H2; ...' "
                               "pairs with increasing x (piecewise linear, constant beyond the ends). "
@@ -142,7 +142,7 @@ ParameterSchema stage() {
   ParameterSchema s;
   s.string("name", "Stage name, for the log and stages.csv.");
   s.boolean("re_reference", "At its end the deformed configuration becomes the reference (u = v = 0, F = 1, "
-                            "stresses kept; numerics.md 5.4).")
+                            "stresses kept; docs/theory.md 6.4).")
       .default_value("false");
   s.real("equilibrium_tolerance", "", "Largest accepted out-of-balance ratio |L + b| / |b| (RMS over unsupported dofs) at its end; "
                                       "0: report it only.")

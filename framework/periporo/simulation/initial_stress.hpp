@@ -1,5 +1,5 @@
 // Initial (in-situ) stress: a Kirchhoff stress given per point in the reference
-// configuration, handed to each material to encode in its state (numerics.md 5.4: for
+// configuration, handed to each material to encode in its state (docs/theory.md 6.4: for
 // the multiplicative models, b^e_0 from the principal elastic log strains of tau_0).
 #pragma once
 
@@ -12,7 +12,7 @@ namespace periporo {
 
 class Model;
 
-// Geostatic field (numerics.md 5.4), tension positive: sigma_v = -rho g (H(x) - y) below
+// Geostatic field (docs/theory.md 6.4), tension positive: sigma_v = -rho g (H(x) - y) below
 // the ground surface H(x) (zero above it), sigma_h = K0 sigma_v on the horizontal axes.
 // The vertical axis is y in 2D and z in 3D; H(x) is piecewise linear through
 // `surface` (x, H) pairs sorted by x, constant beyond its ends.

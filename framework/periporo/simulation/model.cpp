@@ -30,10 +30,10 @@ void Model::allocate(Size n) {
 }
 
 namespace {
-// Modulus of the stabilisation term for an isotropic full family (numerics.md 2.2):
+// Modulus of the stabilisation term for an isotropic full family (docs/theory.md 2.2):
 // 9K/m in 3D, 4(lambda + mu)/m in plane strain, with m the weighted volume.
 // 9K (3D) and 4(lambda + mu) (plane strain): the isotropic elastic tensor contracted with
-// a full family's K^-1 (numerics.md 2.2). With shear_only, the same for lambda = 0.
+// a full family's K^-1 (docs/theory.md 2.2). With shear_only, the same for lambda = 0.
 double stabilization_stiffness(int dimension, const ElasticModuli& e, bool shear_only) {
   if (shear_only) return dimension == 3 ? 6.0 * e.shear : 4.0 * e.shear;
   return dimension == 3 ? 9.0 * e.bulk : 4.0 * (e.bulk + e.shear / 3.0);

@@ -46,7 +46,7 @@ struct EnergyLedger {
   std::vector<double> previous_external_force;  // per dof, force per volume at the last step
 };
 
-// The stabilisation of the correspondence force (numerics.md 2.2):
+// The stabilisation of the correspondence force (docs/theory.md 2.2):
 // T = omega P K^-1 xi + G omega z, with G_i = coefficient * modulus / m_i.
 // With yielding_factor < 1, G_i is scaled by 1 - (1 - yielding_factor) y_i each step,
 // y_i in [0, 1] the material's yielding indicator after its stress update.

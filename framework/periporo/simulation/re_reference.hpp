@@ -1,4 +1,4 @@
-// Re-referencing (numerics.md 5.4, step 3): after an equilibration stage the deformed
+// Re-referencing (docs/theory.md 6.4, step 3): after an equilibration stage the deformed
 // configuration becomes the new reference. X <- x, u = v = a = 0, F = 1, shape tensors
 // and stabilisation moduli recomputed from the new X; each material keeps the stress
 // encoded in its state (Drucker-Prager: b^e) and moves its own reference for reported

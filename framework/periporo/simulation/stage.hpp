@@ -3,7 +3,7 @@
 // A stage is a preparatory run with its own integrator (for instance adaptive damping to
 // reach equilibrium under gravity) that ends at t = 0, where the main run begins. Stages
 // run one after another on negative times: with durations T1, T2 the first covers
-// [-T1-T2, -T2), the second [-T2, 0). A stage may end by re-referencing (numerics.md
+// [-T1-T2, -T2), the second [-T2, 0). A stage may end by re-referencing (docs/theory.md
 // 5.4, step 3: the equilibrated configuration becomes the reference, u = v = 0) and by
 // checking equilibrium. (A stage's own stabilisation was tried and left out: the
 // equilibrated state leans on the penalty forces, and switching G at t = 0 put it out

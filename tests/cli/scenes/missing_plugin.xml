@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- A 1 m x 2 m plane-strain block of Hencky-elastic soil, squeezed by a rigid top
      platen moving down at 0.05 m/s while the bottom platen holds it. Both platens are
-     layers of points 2 horizons thick (numerics.md 5.1) whose motion is prescribed. -->
+     layers of points 2 horizons thick (docs/theory.md 6.1) whose motion is prescribed. -->
 <periporo dimension="2" title="elastic block between two platens">
   <plugins>
     <plugin name="elastc"/>
