@@ -49,6 +49,15 @@ void place(Model& m, const std::function<Vec3(const Vec3&)>& motion) {
   m.update_positions();
 }
 
+// Integration points of the (single) Drucker-Prager material that flowed in the last step
+// (its documented state layout: b^e 6, zeta, ln J^p, then the yield flag).
+double yielded_bonds(const Model& m) {
+  const auto& mat = m.materials[0];
+  double yielded = 0;
+  for (Size q = 0; q < mat.integration_points.size(); ++q) yielded += mat.state[q * mat.state_stride + 8];
+  return yielded;
+}
+
 double largest_bond_stress(const Model& m) {
   double s = 0;
   for (const Mat3& P : m.bond_integration.piola_stress) s = std::max(s, P.norm());
@@ -262,10 +271,7 @@ TEST_CASE("bond-associated: a yielded, prestressed block spun through 360 degree
         place(m, [&](const Vec3& X) { return Vec3(G * X); });
         m.compute_internal_force(1e-3);
       }
-      double yielded = 0;
-      for (Size q = 0; q < m.materials[0].integration_points.size(); ++q)
-        yielded += m.materials[0].state[q * m.materials[0].state_stride + 8];
-      REQUIRE(yielded == static_cast<double>(m.bond_integration.size()));  // every bond flows
+      REQUIRE(yielded_bonds(m) == static_cast<double>(m.bond_integration.size()));  // every bond flows
       // Material outputs per point are family averages of identical bond values (theory 3.5).
       std::vector<double> local(m.materials[0].integration_points.size()), averaged(m.point_count(), 0.0);
       m.materials[0].model->evaluate_output(m.material_batch(0), 0, local.data());
@@ -310,10 +316,7 @@ TEST_CASE("bond-associated: a restart from a checkpoint continues bit for bit, b
   const double dt = first.simulation->time_step;
   first.simulation->integrator->initialize(m);
   for (int n = 0; n < 200; ++n) first.simulation->integrator->step(m, dt);
-  double yielded = 0;
-  for (Size q = 0; q < m.materials[0].integration_points.size(); ++q)
-    yielded += m.materials[0].state[q * m.materials[0].state_stride + 8];
-  REQUIRE(yielded > 0);  // plastic bond states are part of what is restored
+  REQUIRE(yielded_bonds(m) > 0);  // plastic bond states are part of what is restored
   const TemporaryDirectory scratch("periporo_bond_associated");
   write_checkpoint(*first.simulation, xml, scratch.path() / "checkpoint.h5");
   Scene second = env.build(xml);

@@ -39,6 +39,7 @@ BondIntegration make_bond_integration(const BondFamilies& bonds, const std::vect
       b.first.push_back(static_cast<Index>(i));
       b.second.push_back(j);
       b.forward.push_back(e);
+      b.backward.push_back(back);
       b.pair_of[e] = b.pair_of[back] = p;
       const int mi = material_of[i], mj = material_of[j];
       b.ip_of[e] = b.pair.size();
@@ -80,8 +81,7 @@ void compute_bond_weights(BondIntegration& b, const BondFamilies& bonds, const s
   parallel_for_chunks(b.pair_count(), [&](Size begin, Size end) {
     for (Size p = begin; p < end; ++p) {
       const Index i = b.first[p], j = b.second[p];
-      const Size e = b.forward[p];
-      const Size back = reverse_entry(bonds, i, j);
+      const Size e = b.forward[p], back = b.backward[p];
       // Each end's share V_e w_e / n_e goes to the integration point of its material.
       const auto share = [&](Index end_point, Size entry) {
         const double nv = b.family_volume[end_point];

@@ -21,6 +21,7 @@ struct BondIntegration {
   // -- per pair (undirected bond {i, j}, i < j) --
   std::vector<Index> first, second;  // i, j
   std::vector<Size> forward;         // CSR entry i -> j in i's family
+  std::vector<Size> backward;        // CSR entry j -> i in j's family
   std::vector<Size> ip_offset;       // pairs + 1: the pair's integration points
   // -- per CSR entry (directed bond) --
   std::vector<Size> pair_of;  // the pair of the entry
@@ -41,7 +42,6 @@ struct BondIntegration {
 
   Size pair_count() const { return first.size(); }
   Size size() const { return pair.size(); }
-  bool empty() const { return ip_offset.empty(); }
 };
 
 // Pairs from symmetric families, integration points by the ends' materials, and the

@@ -24,8 +24,8 @@ std::pair<Mat<D>, Mat<D>> conjugate_stresses(const Mat<D>& P, const BondKinemati
 template <int D>
 void pair_terms(Model& m, BondVolume volume) {
   auto& b = m.bond_integration;
-  b.pair_stress.assign(b.pair_count() * D * D, 0.0);
-  b.pair_force.assign(b.pair_count() * D, 0.0);
+  b.pair_stress.resize(b.pair_count() * D * D);  // every pair writes its own entries
+  b.pair_force.resize(b.pair_count() * D);
   parallel_for_chunks(b.pair_count(), [&](Size begin, Size end) {
     for (Size p = begin; p < end; ++p) {
       const BondKinematics<D> k = bond_kinematics<D>(m, p);

@@ -223,26 +223,17 @@ Vec3 Model::integration_point_position(Size material, Size q) const {
 }
 
 double Model::stored_energy() const {
-  if (on_bonds()) {
-    std::vector<double> energy(bond_integration.size(), 0.0);
-    for (Size k = 0; k < materials.size(); ++k) {
-      const auto& mat = materials[k];
-      std::vector<double> local(mat.integration_points.size());
-      if (!mat.model->stored_energy(material_batch(k), local.data())) return std::numeric_limits<double>::quiet_NaN();
-      for (Size s = 0; s < local.size(); ++s) energy[mat.integration_points[s]] = local[s];
-    }
-    return deterministic_sum(energy.size(), [&](Size q) { return energy[q] * bond_integration.weight[q]; });
-  }
-  std::vector<double> energy(point_count(), 0.0);
+  // Energy per unit reference volume at every integration point, times its weight: V_i
+  // for points, c_q for bonds (docs/theory.md 3.2).
+  const std::vector<double>& weight = on_bonds() ? bond_integration.weight : volume;
+  std::vector<double> energy(weight.size(), 0.0);
   for (Size k = 0; k < materials.size(); ++k) {
     const auto& mat = materials[k];
-    std::vector<double> local(mat.points.size());
-    if (!mat.model->stored_energy(material_batch(k), local.data()))
-      return std::numeric_limits<double>::quiet_NaN();
-    for (Size k = 0; k < mat.points.size(); ++k) energy[mat.points[k]] = local[k];
+    std::vector<double> local(mat.integration_points.size());
+    if (!mat.model->stored_energy(material_batch(k), local.data())) return std::numeric_limits<double>::quiet_NaN();
+    for (Size s = 0; s < local.size(); ++s) energy[mat.integration_points[s]] = local[s];
   }
-  return deterministic_sum(point_count(), [&](Size i) { return energy[i] * volume[i]; }) +
-         stabilization_energy();
+  return deterministic_sum(energy.size(), [&](Size q) { return energy[q] * weight[q]; }) + stabilization_energy();
 }
 
 namespace {
