@@ -15,7 +15,9 @@
 #include "periporo/base/temporary_directory.hpp"
 #include "periporo/checkpoint/checkpoint.hpp"
 #include "periporo/interfaces/integrator.hpp"
+#include "periporo/constitutive/hencky.hpp"
 #include "periporo/simulation/model.hpp"
+#include "periporo/simulation/re_reference.hpp"
 #include "scene_fixture.hpp"
 
 using namespace periporo;
@@ -330,4 +332,102 @@ TEST_CASE("bond-associated: a restart from a checkpoint continues bit for bit, b
   CHECK(r.velocity == m.velocity);
   CHECK(r.materials[0].state == m.materials[0].state);
   CHECK(r.bond_integration.piola_stress == m.bond_integration.piola_stress);
+}
+
+TEST_CASE("bond-associated: a geostatic initial stress is set on every bond at its midpoint") {
+  // Sloping ground (H from 1.2 to 0.8 m across the block) so that the stress varies in
+  // both directions; K0 = 0.6, rho = 1000, g = 9.81. In the in-situ reference F = 1, so
+  // each bond's Kirchhoff stress must be the field at the bond's midpoint (theory 6.4).
+  const std::string xml = testing::block_scene(
+      2, {{"correspondence", kBond}, {"plugin", "drucker_prager"}, {"material", "drucker_prager"},
+          {"bulk", "3.8e6"}, {"shear", "2.2e6"}, {"material_extra", kYieldingSoil}, {"upper", "1 0.8"}},
+      "<initial_stress type=\"geostatic\" surface=\"0 1.2; 1 0.8\" K0=\"0.6\"/>\n");
+  testing::Environment env;
+  Scene scene = env.build(xml);
+  Model& m = scene.simulation->model;
+  m.compute_internal_force(0.0);
+  const auto& b = m.bond_integration;
+  double worst = 0, largest = 0;
+  for (Size q = 0; q < b.size(); ++q) {
+    const Size p = b.pair[q];
+    const Vec3 X = 0.5 * (m.point_vector(m.reference_position, b.first[p]) +
+                          m.point_vector(m.reference_position, b.second[p]));
+    const double depth = std::max(0.0, 1.2 - 0.4 * X.x() - X.y());
+    Mat3 expected = Mat3::Identity() * (-0.6 * 1000 * 9.81 * depth);
+    expected(1, 1) = -1000 * 9.81 * depth;
+    const Mat3 tau = b.piola_stress[q] * b.deformation_gradient[q].transpose();
+    worst = std::max(worst, (tau - expected).norm());
+    largest = std::max(largest, expected.norm());
+  }
+  INFO("largest |tau0| " << largest << ", worst |tau - tau0(midpoint)| " << worst);
+  REQUIRE(largest > 1e3);
+  CHECK(worst < 1e-9 * largest);
+}
+
+TEST_CASE("bond-associated: two materials share their bonds, and the energy of an affine motion is exact") {
+  // Left half soft, right half stiff (Hencky, K and mu differing by 4x): for a uniform F
+  // the energy must be sum_i V_i psi_m(i)(F) exactly (theory 3.2, 3.4), with psi of each
+  // material from its principal log strains.
+  const std::string xml =
+      "<periporo dimension=\"2\">\n  <plugins><plugin name=\"elastic\"/></plugins>\n"
+      "  <discretization spacing=\"0.1\" horizon_ratio=\"3.015\" partial_volume=\"linear\" jitter=\"0.2\"/>\n"
+      "  <correspondence type=\"bond_associated\"/>\n"
+      "  <materials><material name=\"soft\" type=\"hencky_elastic\" density=\"1000\" bulk_modulus=\"1e6\" "
+      "shear_modulus=\"6e5\"/><material name=\"stiff\" type=\"hencky_elastic\" density=\"1000\" "
+      "bulk_modulus=\"4e6\" shear_modulus=\"2.4e6\"/></materials>\n"
+      "  <bodies><body material=\"soft\"><box lower=\"0 0\" upper=\"0.7 1\"/></body>"
+      "<body material=\"stiff\"><box lower=\"0.7 0\" upper=\"1.5 1\"/></body></bodies>\n"
+      "  <integrator type=\"explicit_newmark\" time_step=\"auto\" end_time=\"0\"/>\n</periporo>\n";
+  testing::Environment env;
+  Scene scene = env.build(xml);
+  Model& m = scene.simulation->model;
+  const auto& b = m.bond_integration;
+  Size mixed = 0;
+  for (Size p = 0; p < b.pair_count(); ++p) mixed += b.ip_offset[p + 1] - b.ip_offset[p] == 2 ? 1 : 0;
+  REQUIRE(mixed > 0);  // bonds across the interface carry one integration point per material
+  const double stretch_x = 1.2, stretch_y = 0.9;
+  place(m, [&](const Vec3& X) { return Vec3(stretch_x * X.x(), stretch_y * X.y(), 0); });
+  const Vec3 eps(std::log(stretch_x), std::log(stretch_y), 0);
+  double exact = 0;
+  for (Size i = 0; i < m.point_count(); ++i)
+    exact += m.volume[i] * hencky::energy(eps, m.materials[static_cast<Size>(m.material_of[i])].moduli);
+  const double energy = energy_at(m);
+  INFO("energy " << energy << " against " << exact << " (" << mixed << " mixed bonds)");
+  CHECK(std::abs(energy - exact) < 1e-12 * exact);
+}
+
+TEST_CASE("bond-associated: <stabilization> is refused, naming the element") {
+  testing::Environment env;
+  const std::string xml = testing::block_scene(2, {{"correspondence", kBond}});
+  const auto at = xml.find("<correspondence");
+  const std::string both = xml.substr(0, at) + "<stabilization coefficient=\"0.5\"/>\n  " + xml.substr(at);
+  REQUIRE_THROWS_WITH(env.build(both), Catch::Contains("<stabilization>") &&
+                                           Catch::Contains("applies to the point formulation only"));
+}
+
+TEST_CASE("bond-associated: re-referencing a yielded block keeps every bond's stress and resets its F") {
+  testing::Environment env;
+  Scene scene = env.build(testing::block_scene(
+      2, {{"correspondence", kBondPoints}, {"plugin", "drucker_prager"}, {"material", "drucker_prager"},
+          {"bulk", "3.8e6"}, {"shear", "2.2e6"}, {"material_extra", kYieldingSoil}, {"upper", "0.6 0.6"}}));
+  Model& m = scene.simulation->model;
+  for (int n = 1; n <= 40; ++n) {
+    Mat3 G = Mat3::Identity();
+    G(0, 0) = 1 - 0.0015 * n;
+    G(0, 1) = 0.001 * n;
+    place(m, [&](const Vec3& X) { return Vec3(G * X); });
+    m.compute_internal_force(1e-3);
+  }
+  REQUIRE(yielded_bonds(m) > 0);
+  const std::vector<Mat3> before = bond_kirchhoff(m);
+  re_reference(m);
+  double F_error = 0, tau_error = 0, size = 0;
+  for (const Mat3& F : m.bond_integration.deformation_gradient) F_error = std::max(F_error, (F - Mat3::Identity()).norm());
+  const std::vector<Mat3> after = bond_kirchhoff(m);
+  for (Size q = 0; q < after.size(); ++q) {
+    tau_error = std::max(tau_error, (after[q] - before[q]).norm());
+    size = std::max(size, before[q].norm());
+  }
+  CHECK(F_error == 0);
+  CHECK(tau_error < 1e-9 * size);
 }
