@@ -65,10 +65,9 @@ Outcome geostatic_column(const Case& c) {
     worst_h = std::max(worst_h, std::abs(s(0, 0) - K0 * analytic) / (rho * g * H));
   }
   double yielded = 0;
-  std::vector<double> flag(m.point_count());
-  const StressUpdate batch = m.material_batch(0);
-  m.materials[0].model->evaluate_output(batch, 4, flag.data());
-  for (Size q = 0; q < batch.count; ++q) yielded += flag[q];
+  std::vector<double> flag(m.point_count(), 0.0);
+  m.material_output(0, 4, flag);  // per point (on bonds: the fraction of its bonds)
+  for (double f : flag) yielded += f;
   out.error = worst_v;
   out.computed = settlement();
   out.analytic = 0;

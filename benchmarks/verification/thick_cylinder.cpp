@@ -112,12 +112,10 @@ Outcome hill_cylinder(const Case& c) {
   const auto plastic_radius = [&] {
     // Mean over 64 angular sectors of the largest radius with plastic strain.
     std::vector<double> outer(64, a);
-    std::vector<double> values(m.point_count());
-    const StressUpdate batch = m.material_batch(0);
-    field.model->evaluate_output(batch, 0, values.data());
-    for (Size q = 0; q < batch.count; ++q) {
-      const Index i = batch.points[q];
-      if (values[q] < 1e-6) continue;
+    std::vector<double> values(m.point_count(), 0.0);
+    m.material_output(0, 0, values);  // per point, either formulation
+    for (const Index i : field.points) {
+      if (values[i] < 1e-6) continue;
       const double angle = std::atan2(m.reference_position[2 * i + 1], m.reference_position[2 * i]);
       const auto s = static_cast<Size>((angle + M_PI) / (2 * M_PI) * 64) % 64;
       outer[s] = std::max(outer[s], radius(m, i));

@@ -60,9 +60,8 @@ TEST_CASE("Sainte-Monique: the slope after equilibration is geostatic and at res
     worst_h = std::max(worst_h, std::abs((sigma(0, 0) + u) - K0 * (sv + u)) / std::abs(K0 * (sv + u)));
     ++checked;
   }
-  std::vector<double> yielded(m.point_count());
-  const StressUpdate batch = m.material_batch(0);
-  m.materials[0].model->evaluate_output(batch, 4, yielded.data());
+  std::vector<double> yielded(m.point_count(), 0.0);
+  m.material_output(0, 4, yielded);
   double any_yielded = 0;
   for (double f : yielded) any_yielded += f;
   const double kinetic = sim.stage_reports.front().kinetic_energy;

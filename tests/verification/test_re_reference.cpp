@@ -58,9 +58,8 @@ TEST_CASE("re-referencing an equilibrated geostatic column keeps its stress and 
   }
   CHECK(worst / scale < 1e-12);
   CHECK(m.reference_position == deformed);
-  std::vector<double> plastic(m.point_count());
-  const StressUpdate batch = m.material_batch(0);
-  m.materials[0].model->evaluate_output(batch, 0, plastic.data());
+  std::vector<double> plastic(m.point_count(), 0.0);
+  m.material_output(0, 0, plastic);
   for (double e : plastic) CHECK(std::abs(e) < 1e-12);
 
   // Continue from the new reference, undamped: the column stays at rest. A free fall

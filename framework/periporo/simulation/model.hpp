@@ -156,7 +156,8 @@ class Model {
   // (zero contribution from free components).
   Vec3 reaction_force(const std::vector<Index>& points) const;
   // A batch covering all integration points of material `m` (read-only use: outputs,
-  // energy); with the point formulation these are its points.
+  // energy); with the point formulation these are its points. Buffers filled from it
+  // need integration_points.size() entries: for values per point use material_output.
   StressUpdate material_batch(Size material) const;
   // Output field `field` of material `material` per point, written into out[i] for the
   // material's points (out has point_count() entries); on bonds, the family average
