@@ -18,7 +18,7 @@ constexpr double E = 1e7, rho = 1000;
 // layer (two horizons each) when `platens`; otherwise free.
 std::string block_xml(const Case& c, int cells, bool plastic, bool platens, const std::string& time_step,
                       const std::string& boundaries, double max_speed,
-                      const std::string& integrator = "end_time=\"1\"") {
+                      const std::string& integrator = "end_time=\"1\"", int dimension = 2) {
   const double dx = 1.0 / cells, layer = platens ? layer_thickness(c, dx) : 0;
   const std::string material =
       plastic ? "<material name=\"m\" type=\"drucker_prager\" density=\"1000\" youngs_modulus=\"1e7\" poisson_ratio=\"" +
@@ -31,14 +31,17 @@ std::string block_xml(const Case& c, int cells, bool plastic, bool platens, cons
       {"discretization", discretization_xml(c, dx)}, {"material", material}, {"lo", number(-layer)},
       {"hi", number(1 + layer)}, {"lo_out", number(-layer - 1)}, {"hi_out", number(2 + layer)},
       {"boundaries", boundaries},
-      {"regions", platens ? "  <regions>\n    <region name=\"base\"><box lower=\"-1 {lo_out}\" upper=\"2 0\"/></region>\n"
-                            "    <region name=\"platen\"><box lower=\"-1 1\" upper=\"2 {hi_out}\"/></region>\n  </regions>\n"
+      {"regions", platens ? "  <regions>\n    <region name=\"base\"><box lower=\"-1 {lo_out}{z_out_lo}\" upper=\"2 0{z_out_hi}\"/></region>\n"
+                            "    <region name=\"platen\"><box lower=\"-1 1{z_out_lo}\" upper=\"2 {hi_out}{z_out_hi}\"/></region>\n  </regions>\n"
                           : ""},
-      {"dt", time_step}, {"vmax", number(max_speed)}, {"integrator", integrator}};
-  return substitute(substitute(R"(<periporo dimension="2" title="stability block">
+      {"dt", time_step}, {"vmax", number(max_speed)}, {"integrator", integrator},
+      {"dimension", std::to_string(dimension)}, {"z_lo", dimension == 3 ? " 0" : ""},
+      {"z_hi", dimension == 3 ? " 1" : ""}, {"z_out_lo", dimension == 3 ? " -1" : ""},
+      {"z_out_hi", dimension == 3 ? " 2" : ""}};
+  return substitute(substitute(R"(<periporo dimension="{dimension}" title="stability block">
   <plugins><plugin name="elastic"/><plugin name="drucker_prager"/></plugins>
 {discretization}  <materials>{material}</materials>
-  <bodies><body material="m"><box lower="0 {lo}" upper="1 {hi}"/></body></bodies>
+  <bodies><body material="m"><box lower="0 {lo}{z_lo}" upper="1 {hi}{z_hi}"/></body></bodies>
 {regions}  <boundary_conditions>{boundaries}</boundary_conditions>
   <integrator type="explicit_newmark" time_step="{dt}" {integrator} max_speed="{vmax}"/>
 </periporo>
@@ -52,15 +55,28 @@ const char* kPlatens = R"(
     <boundary type="prescribed_velocity" region="platen" component="y" value="-0.05" time_function="smooth_ramp" ramp_time="0.05"/>
   )";
 
+// The platens of a block in `dimension`: in 3D they hold z as they hold x.
+std::string platens(int dimension) {
+  return std::string(kPlatens) +
+         (dimension == 3 ? "<boundary type=\"prescribed_displacement\" region=\"base\" component=\"z\" value=\"0\"/>"
+                           "<boundary type=\"prescribed_displacement\" region=\"platen\" component=\"z\" value=\"0\"/>"
+                         : "");
+}
+
+std::string stability_block(const StabilityCase& c, const std::string& time_step) {
+  return block_xml(c.discretization, c.cells, c.plastic, true, time_step, platens(c.dimension), 100,
+                   "end_time=\"1\"", c.dimension);
+}
+
 // Random velocities, RMS v0 per component, on the points that are not prescribed.
 void randomize_velocity(Model& m, double v0, unsigned seed) {
   std::mt19937 generator(seed);
   std::normal_distribution<double> normal(0.0, v0);
+  const Size D = static_cast<Size>(m.dimension);
   for (Size i = 0; i < m.point_count(); ++i) {
-    const double y = m.reference_position[2 * i + 1];
+    const double y = m.reference_position[D * i + 1];
     if (y < 0 || y > 1) continue;
-    m.velocity[2 * i] = normal(generator);
-    m.velocity[2 * i + 1] = normal(generator);
+    for (Size d = 0; d < D; ++d) m.velocity[D * i + d] = normal(generator);
   }
 }
 
@@ -71,12 +87,13 @@ double max_frequency(Model& m, int iterations) {
   std::vector<double> u0 = m.displacement, L0, v(n, 0.0);
   std::mt19937 generator(7);
   std::uniform_real_distribution<double> uniform(-1, 1);
-  std::vector<char> free(n / 2, 0);
-  for (Size i = 0; i < n / 2; ++i) {
-    const double y = m.reference_position[2 * i + 1];
+  const Size D = static_cast<Size>(m.dimension);
+  std::vector<char> free(n / D, 0);
+  for (Size i = 0; i < n / D; ++i) {
+    const double y = m.reference_position[D * i + 1];
     free[i] = y > 0 && y < 1;
   }
-  for (Size k = 0; k < n; ++k) v[k] = free[k / 2] ? uniform(generator) : 0.0;
+  for (Size k = 0; k < n; ++k) v[k] = free[k / D] ? uniform(generator) : 0.0;
   m.update_positions();
   m.compute_internal_force(0.0);
   L0 = m.force_density;
@@ -92,8 +109,8 @@ double max_frequency(Model& m, int iterations) {
     double vv = 0, va = 0;
     std::vector<double> a(n, 0.0);
     for (Size k = 0; k < n; ++k) {
-      if (!free[k / 2]) continue;
-      a[k] = -(m.force_density[k] - L0[k]) / (eps * m.density[k / 2]);
+      if (!free[k / D]) continue;
+      a[k] = -(m.force_density[k] - L0[k]) / (eps * m.density[k / D]);
       va += v[k] * a[k];
       vv += v[k] * v[k];
     }
@@ -113,10 +130,10 @@ double max_frequency(Model& m, int iterations) {
 
 std::string run_at_factor(const StabilityCase& c, double factor) {
   // The estimate first, from a scene built with the automatic step.
-  Scene probe = build_scene(block_xml(c.discretization, c.cells, c.plastic, true, "auto", kPlatens, 100), "block.xml");
+  Scene probe = build_scene(stability_block(c, "auto"), "block.xml");
   const double estimate = stable_time_step(probe.simulation->model);
   const double dt = factor * estimate;
-  Scene scene = build_scene(block_xml(c.discretization, c.cells, c.plastic, true, number(dt), kPlatens, 100), "block.xml");
+  Scene scene = build_scene(stability_block(c, number(dt)), "block.xml");
   Simulation& sim = *scene.simulation;
   Model& m = sim.model;
   randomize_velocity(m, 1e-3, 3);
@@ -130,14 +147,18 @@ std::string run_at_factor(const StabilityCase& c, double factor) {
   return {};
 }
 
-StepLimit time_step_limit(const StabilityCase& c) {
+StepLimit linear_time_step_limit(const StabilityCase& c, int iterations) {
+  StabilityCase elastic = c;
+  elastic.plastic = false;
+  Scene scene = build_scene(stability_block(elastic, "auto"), "block.xml");
   StepLimit out;
-  {
-    Case elastic = c.discretization;
-    Scene scene = build_scene(block_xml(elastic, c.cells, false, true, "auto", kPlatens, 100), "block.xml");
-    out.estimate = stable_time_step(scene.simulation->model);
-    out.power_iteration = 2.0 / max_frequency(scene.simulation->model, 200);
-  }
+  out.estimate = stable_time_step(scene.simulation->model);
+  out.power_iteration = 2.0 / max_frequency(scene.simulation->model, iterations);
+  return out;
+}
+
+StepLimit time_step_limit(const StabilityCase& c) {
+  StepLimit out = linear_time_step_limit(c, 200);
   double stable = 0.25, unstable = 8.0;
   while (!run_at_factor(c, stable).empty() && stable > 1e-3) stable /= 2;  // should not happen
   while (unstable / stable > 1.01) {

@@ -18,6 +18,7 @@ struct StabilityCase {
   bool plastic = false;
   int cells = 20;
   long steps = 3000;  // length of each trial run
+  int dimension = 2;  // 3: a cube, the platens holding x and z
 };
 
 struct StepLimit {
@@ -27,6 +28,10 @@ struct StepLimit {
   int trials = 0;
 };
 StepLimit time_step_limit(const StabilityCase& c);
+// The estimate and 2 / omega_max only (no bisection), elastic, by `iterations` power
+// iterations (the Rayleigh quotient approaches omega_max^2 from below: the limit found
+// is at or above the true one).
+StepLimit linear_time_step_limit(const StabilityCase& c, int iterations);
 
 // Runs `steps` steps at dt = factor x estimate; returns an empty string if the run stayed
 // bounded, else the program's message (RunError) or why it was judged unstable.

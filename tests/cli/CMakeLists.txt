@@ -40,3 +40,7 @@ set_tests_properties("cli: SIGTERM, checkpoint, restart and crash during a check
 add_test(NAME "cli: each instability stops the run with its last good state"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/instability.sh $<TARGET_FILE:periporo> ${PROJECT_SOURCE_DIR})
 set_tests_properties("cli: each instability stops the run with its last good state" PROPERTIES LABELS cli)
+
+add_test(NAME "cli: the tutorial and the triaxial path write numbers that match their references"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/numbers.sh $<TARGET_FILE:periporo> ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: the tutorial and the triaxial path write numbers that match their references" PROPERTIES LABELS cli)

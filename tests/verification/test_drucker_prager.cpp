@@ -73,7 +73,7 @@ TEST_CASE("drained triaxial compression follows the closed-form peak and softeni
   consolidate(mp, {true, true, true});
   const Cone c = outer(35 * deg, 15 * deg);
   const int steps = 4000;
-  double worst = 0, worst_dilatancy = 0;
+  double worst = 0, worst_dilatancy = 0, worst_outputs = 0, worst_cohesion = 0;
   int plastic_steps = 0, residual_steps = 0;
   Vec3 previous_strain = Vec3::Zero();
   for (int n = 1; n <= steps; ++n) {
@@ -83,11 +83,25 @@ TEST_CASE("drained triaxial compression follows the closed-form peak and softeni
     const double zeta = zeta_of(mp);
     const Vec3 strain(std::log(mp.deformation_gradient()(0, 0)), std::log(mp.deformation_gradient()(1, 1)),
                       std::log(mp.deformation_gradient()(2, 2)));
-    if (mp.outputs()[4] == 1.0) {  // yielded in this step
+    const std::vector<double> out = mp.outputs();
+    // The outputs against the kinematics and the stress alone (no state variable):
+    // E^p = ln F - E^e with the Hencky inverse E^e = p/(3K) 1 + s/(2 mu), on fixed axes.
+    const Vec3 tau_principal(tau(0, 0), tau(1, 1), tau(2, 2));
+    const Vec3 elastic = Vec3::Constant(mean(tau) / (3 * 3.8e6)) +
+                         (tau_principal - Vec3::Constant(mean(tau))) / (2 * 2.2e6);
+    const Vec3 plastic = strain - elastic;
+    const double plastic_shear = std::sqrt(2.0 / 3.0) * (plastic - Vec3::Constant(plastic.mean())).norm();
+    worst_outputs = std::max({worst_outputs, std::abs(out[0] - plastic_shear), std::abs(out[1] - plastic.sum())});
+    if (out[4] == 1.0) {  // yielded in this step
       ++plastic_steps;
       // q_f = (a2 c(zeta) + a1 p0) / (1 - a1/3)
       const double q_expected = (c.a2 * cohesion(zeta, h) + c.a1 * p0) / (1 - c.a1 / 3);
       worst = std::max(worst, std::abs(von_mises(tau) - q_expected) / q_expected);
+      // The cohesion output is the one the stress on the cone implies: c = (q + a1 p) / a2.
+      worst_cohesion = std::max(worst_cohesion, std::abs(out[3] - (von_mises(tau) + c.a1 * mean(tau)) / c.a2) / 2e4);
+      // On a coaxial path every plastic increment has the direction of the first: the
+      // equivalent plastic shear strain is the accumulated multiplier zeta.
+      worst_outputs = std::max(worst_outputs, std::abs(out[0] - zeta));
       if (cohesion(zeta - 1e-3, h) == 8e3) {  // perfectly plastic plateau
         ++residual_steps;
         const Vec3 d = strain - previous_strain;
@@ -102,8 +116,18 @@ TEST_CASE("drained triaxial compression follows the closed-form peak and softeni
   CHECK(residual_steps > 100);
   CHECK(worst < 1e-8);
   CHECK(worst_dilatancy < 1e-8);
-  // On the cone, every plastic increment has dilatancy a3: ln J^p = a3 zeta.
-  CHECK(volumetric_of(mp) == Approx(c.a3 * zeta_of(mp)).epsilon(1e-12));
+  CHECK(worst_outputs < 1e-10);
+  CHECK(worst_cohesion < 1e-10);
+  // On the cone every plastic increment has dilatancy a3, so the plastic volume change and
+  // the plastic shear strain, both from F and tau above, are in the ratio a3.
+  const Mat3 tau = mp.kirchhoff_stress();
+  const Vec3 ln_F(std::log(mp.deformation_gradient()(0, 0)), std::log(mp.deformation_gradient()(1, 1)),
+                  std::log(mp.deformation_gradient()(2, 2)));
+  const Vec3 plastic = ln_F - Vec3::Constant(mean(tau) / (3 * 3.8e6)) -
+                       (Vec3(tau(0, 0), tau(1, 1), tau(2, 2)) - Vec3::Constant(mean(tau))) / (2 * 2.2e6);
+  const double plastic_shear = std::sqrt(2.0 / 3.0) * (plastic - Vec3::Constant(plastic.mean())).norm();
+  CHECK(plastic.sum() == Approx(c.a3 * plastic_shear).epsilon(1e-9));
+  CHECK(plastic_shear > 0.1);
 }
 
 TEST_CASE("plane-strain biaxial limit state satisfies Mohr-Coulomb for both plane-strain matchings") {

@@ -50,14 +50,33 @@ TEST_CASE("re-referencing an equilibrated geostatic column keeps its stress and 
   INFO("largest displacement moved into the reference: " << moved << " dx");
   CHECK(moved > 0);
   CHECK(moved < 0.1);
-  double worst = 0, scale = 0;
+  // The new reference, checked through what is computed from it, not what was assigned:
+  // the shape tensors equal sum_j w (x_j - x_i) (x) (x_j - x_i) of the deformed positions
+  // (the weights kept), and a fresh force evaluation finds F = 1 and, through the
+  // material's re-referenced state, the Kirchhoff stress of before.
+  double worst_K = 0;
   for (Size i = 0; i < m.point_count(); ++i) {
-    CHECK(m.deformation_gradient[i] == Mat3::Identity());
+    Eigen::Matrix2d K = Eigen::Matrix2d::Zero();
+    for (Size b = m.bonds.offset[i]; b < m.bonds.offset[i + 1]; ++b) {
+      const Size j = static_cast<Size>(m.bonds.neighbor[b]);
+      const Eigen::Vector2d xi(deformed[2 * j] - deformed[2 * i], deformed[2 * j + 1] - deformed[2 * i + 1]);
+      K += m.bonds.weight[b] * xi * xi.transpose();
+    }
+    const Eigen::Matrix2d Kinv = Eigen::Map<const Eigen::Matrix2d>(&m.shape_tensor_inverse[4 * i]);
+    worst_K = std::max(worst_K, (Kinv * K - Eigen::Matrix2d::Identity()).norm());
+  }
+  CHECK(worst_K < 1e-10);
+  m.update_positions();
+  m.compute_internal_force(sim.time_step);
+  double worst = 0, worst_F = 0, scale = 0;
+  for (Size i = 0; i < m.point_count(); ++i) {
+    worst_F = std::max(worst_F, (m.deformation_gradient[i] - Mat3::Identity()).norm());
     worst = std::max(worst, (m.piola_stress[i] - kirchhoff[i]).norm());
     scale = std::max(scale, kirchhoff[i].norm());
   }
+  INFO("|F - 1| " << worst_F << ", stress change " << worst / scale);
+  CHECK(worst_F < 1e-12);
   CHECK(worst / scale < 1e-12);
-  CHECK(m.reference_position == deformed);
   std::vector<double> plastic(m.point_count(), 0.0);
   m.material_output(0, 0, plastic);
   for (double e : plastic) CHECK(std::abs(e) < 1e-12);

@@ -15,8 +15,9 @@ using namespace periporo;
 namespace {
 const char* kOutput = "<outputs><output type=\"vtk\" fields=\"second_order_work_nonlocal\"/></outputs>\n";
 
-// Force states T_ij = w (P_i K_i^-1 xi + G_i z_ij) of every bond of point i (2D).
-std::vector<Eigen::Vector2d> force_states(const Model& m, Size i) {
+// Force states T_ij = w (P_i K_i^-1 xi + G_i z_ij) of every bond of point i (2D), and
+// (with `part`) only their stress part P K^-1 xi (1) or their penalty part G z (2).
+std::vector<Eigen::Vector2d> force_states(const Model& m, Size i, int part = 0) {
   std::vector<Eigen::Vector2d> T;
   const Eigen::Matrix2d Kinv = Eigen::Map<const Eigen::Matrix2d>(&m.shape_tensor_inverse[4 * i]);
   const Eigen::Matrix2d Q = m.piola_stress[i].topLeftCorner<2, 2>() * Kinv;
@@ -27,7 +28,8 @@ std::vector<Eigen::Vector2d> force_states(const Model& m, Size i) {
                                 m.point_vector(m.reference_position, static_cast<Index>(i))).head<2>();
     const Eigen::Vector2d Y = (m.point_vector(m.position, j) - m.point_vector(m.position, static_cast<Index>(i))).head<2>();
     // T / omega; the bond sum multiplies by the stored weight omega beta V_j once.
-    T.push_back(Q * xi + m.stabilization_modulus[i] * (Y - F * xi));
+    const Eigen::Vector2d stress = Q * xi, penalty = m.stabilization_modulus[i] * (Y - F * xi);
+    T.push_back(part == 1 ? stress : part == 2 ? penalty : Eigen::Vector2d(stress + penalty));
   }
   return T;
 }
@@ -57,8 +59,11 @@ TEST_CASE("nonlocal second-order work equals the bond sum of dT . dY and splits 
   Model& m = sim.model;
   std::mt19937 random(9);
   deform(m, random, 1e-3);
-  std::vector<std::vector<Eigen::Vector2d>> T_old(m.point_count());
-  for (Size i = 0; i < m.point_count(); ++i) T_old[i] = force_states(m, i);
+  std::vector<std::vector<Eigen::Vector2d>> T_old(m.point_count()), S_old(m.point_count());
+  for (Size i = 0; i < m.point_count(); ++i) {
+    T_old[i] = force_states(m, i);
+    S_old[i] = force_states(m, i, 1);
+  }
   const std::vector<double> x_old = m.position;
   sim.diagnostics.front()->before_step(m);
   deform(m, random, 1e-3);
@@ -68,25 +73,34 @@ TEST_CASE("nonlocal second-order work equals the bond sum of dT . dY and splits 
   const auto& nonlocal = m.extra_fields.at("second_order_work_nonlocal").values;
   const auto& local = m.extra_fields.at("second_order_work").values;
   const auto& stab = m.extra_fields.at("second_order_work_stabilization").values;
-  double worst = 0, scale = 0, min_stab = 0;
+  // The bond sums split the same way as the force state: its stress part must give the
+  // diagnostic's dP:dF (a point-tensor formula), its penalty part the stabilisation part
+  // (a sum of |dz|^2): two independent routes to each number.
+  double worst = 0, worst_local = 0, worst_stab = 0, scale = 0, min_stab = 0;
   for (Size i = 0; i < m.point_count(); ++i) {
-    const auto T_new = force_states(m, i);
-    double sum = 0;
+    const auto T_new = force_states(m, i), S_new = force_states(m, i, 1);
+    double sum = 0, stress_sum = 0;
     Size k = 0;
     for (Size b = m.bonds.offset[i]; b < m.bonds.offset[i + 1]; ++b, ++k) {
       const Index j = m.bonds.neighbor[b];
       const Eigen::Vector2d dY(m.position[2 * j] - m.position[2 * i] - (x_old[2 * j] - x_old[2 * i]),
                                m.position[2 * j + 1] - m.position[2 * i + 1] - (x_old[2 * j + 1] - x_old[2 * i + 1]));
       sum += m.bonds.weight[b] * (T_new[k] - T_old[i][k]).dot(dY);
+      stress_sum += m.bonds.weight[b] * (S_new[k] - S_old[i][k]).dot(dY);
     }
     sum /= dt * dt;
+    stress_sum /= dt * dt;
     worst = std::max(worst, std::abs(nonlocal[i] - sum));
+    worst_local = std::max(worst_local, std::abs(local[i] - stress_sum));
+    worst_stab = std::max(worst_stab, std::abs(stab[i] - (sum - stress_sum)));
     scale = std::max(scale, std::abs(sum));
-    CHECK(nonlocal[i] == Approx(local[i] + stab[i]).epsilon(1e-12).margin(1e-12 * std::abs(sum)));
     min_stab = std::min(min_stab, stab[i]);
   }
+  INFO("scale " << scale << ": nonlocal " << worst << ", local " << worst_local << ", stabilisation " << worst_stab);
   REQUIRE(scale > 0);
   CHECK(worst < 1e-9 * scale);
+  CHECK(worst_local < 1e-9 * scale);
+  CHECK(worst_stab < 1e-9 * scale);
   CHECK(min_stab >= 0);
 }
 
