@@ -105,6 +105,22 @@ TEST_CASE("malformed XML, entity declarations and bad overrides") {
   CHECK_THAT(error_of(good, set), Contains("<command line>") && Contains("no element matches 'integratr'"));
 }
 
+TEST_CASE("a section given twice, an attribute given twice, nesting beyond 64 levels") {
+  CHECK_THAT(error_of(replaced(good, "<integrator ", "<integrator type=\"explicit_newmark\" end_time=\"1\"/>\n<integrator ")),
+             Contains("test.xml:10: <integrator>") && Contains("a second <integrator>") &&
+                 Contains("the first is at line 9"));
+  CHECK_THAT(error_of(replaced(good, "density=\"1000\"", "density=\"1000\" density=\"2000\"")),
+             Contains("test.xml:7: <material>") && Contains("attribute 'density' is given twice"));
+  std::string deep = good;
+  const std::string box = deep.substr(deep.find("<box"), deep.find("/>", deep.find("<box")) + 2 - deep.find("<box"));
+  std::string nested;  // 20 000 levels: a stack overflow before
+  for (int k = 0; k < 20000; ++k) nested += "<union>";
+  nested += box;
+  for (int k = 0; k < 20000; ++k) nested += "</union>";
+  deep = replaced(deep, box, nested);
+  CHECK_THAT(error_of(deep), Contains("test.xml:8: <union>") && Contains("nested deeper than 64 levels"));
+}
+
 TEST_CASE("overrides change the scene") {
   testing::Environment env;
   SceneOptions set;

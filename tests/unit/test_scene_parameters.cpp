@@ -69,6 +69,11 @@ TEST_CASE("scene parameters: substituted everywhere, overridable, derived ones f
   Scene scene = env.build(parametric_block, options);
   CHECK(scene.simulation->model.point_count() == 20 * 10);  // 4 x 2 at 0.2
   CHECK(scene.simulation->model.spacing == 0.2);
+  // An override of a parameter the scene does not define would define an unused one.
+  options.overrides = {"parameters.hlaf=4"};
+  CHECK_THROWS_WITH(env.build(parametric_block, options),
+                    Catch::Contains("<command line>") && Catch::Contains("defines no parameter 'hlaf'") &&
+                        Catch::Contains("did you mean 'half'?") && Catch::Contains("defined: dx, L, half"));
 }
 
 TEST_CASE("scene parameters: an unknown name is an input error at its element") {

@@ -29,6 +29,16 @@ void ElementReader::expect_children(const pugi::xml_node& parent,
   }
 }
 
+void ElementReader::expect_at_most_one(const pugi::xml_node& parent, const std::vector<std::string>& names) const {
+  for (const auto& name : names) {
+    const pugi::xml_node first = parent.child(name.c_str());
+    if (!first) continue;
+    if (const pugi::xml_node second = first.next_sibling(name.c_str()))
+      throw InputError(where(second), "a second <" + name + "> inside <" + parent.name() + "> (the first is at line " +
+                                          std::to_string(where(first).line) + "); give one, or merge them");
+  }
+}
+
 pugi::xml_node ElementReader::required_child(const char* name) const {
   pugi::xml_node n = doc_.root().child(name);
   if (!n) throw InputError(where(doc_.root()), std::string("missing required element <") + name + ">");

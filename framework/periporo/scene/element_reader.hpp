@@ -32,6 +32,8 @@ class ElementReader {
 
   // Checks that the element children of `parent` are among `allowed`.
   void expect_children(const pugi::xml_node& parent, const std::vector<std::string>& allowed) const;
+  // Each of `names` may appear once among the children of parent (the first would win).
+  void expect_at_most_one(const pugi::xml_node& parent, const std::vector<std::string>& names) const;
 
   pugi::xml_node required_child(const char* name) const;
 

@@ -78,10 +78,12 @@ class SceneReader : private ElementReader {
     if (std::string(root.name()) != "periporo")
       throw InputError(where(root), "the root element must be <periporo>, not <" +
                                         std::string(root.name()) + ">");
-    expect_children(root, {"plugins", "discretization", "influence", "neighbor_search",
-                           "correspondence", "stabilization", "materials", "bodies", "regions", "integrator",
-                           "boundary_conditions", "outputs", "checkpoint", "initial_stress", "bond_failure",
-                           "parameters", "stages", "events", "diagnostics"});
+    const std::vector<std::string> sections = {
+        "plugins", "discretization", "influence", "neighbor_search", "correspondence", "stabilization",
+        "materials", "bodies", "regions", "integrator", "boundary_conditions", "outputs", "checkpoint",
+        "initial_stress", "bond_failure", "parameters", "stages", "events", "diagnostics"};
+    expect_children(root, sections);
+    expect_at_most_one(root, sections);
     const Parameters p = params(root, scene_schema::root());
     dimension_ = static_cast<int>(p.integer("dimension"));
     title_ = p.has("title") ? p.string("title") : "";

@@ -4,6 +4,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "periporo/base/parameters.hpp"
+
 namespace periporo {
 
 namespace {
@@ -38,6 +40,27 @@ XmlDocument::XmlDocument(const std::string& text, std::string name)
   }
   if (!document_.document_element())
     throw InputError({name_, 1, ""}, "the file holds no XML element");
+  refuse_bad_structure(document_.document_element());
+}
+
+// XML forbids an attribute twice on one element, but pugixml keeps both (the first would
+// win, silently, and the saved scene.xml would not be valid XML). The readers of shapes
+// recurse, so the nesting depth is bounded here, far above what a scene needs.
+void XmlDocument::refuse_bad_structure(const pugi::xml_node& node) const {
+  constexpr int max_depth = 64;
+  std::vector<std::pair<pugi::xml_node, int>> pending{{node, 1}};
+  while (!pending.empty()) {  // iterative: a deeply nested file must not exhaust the stack
+    const auto [n, depth] = pending.back();
+    pending.pop_back();
+    if (depth > max_depth)
+      throw InputError(where(n), "elements nested deeper than " + std::to_string(max_depth) + " levels");
+    for (auto a = n.first_attribute(); a; a = a.next_attribute())
+      for (auto b = a.next_attribute(); b; b = b.next_attribute())
+        if (std::string(a.name()) == b.name())
+          throw InputError(where(n), std::string("attribute '") + a.name() + "' is given twice");
+    for (const auto& child : n.children())
+      if (child.type() == pugi::node_element) pending.emplace_back(child, depth + 1);
+  }
 }
 
 XmlDocument XmlDocument::from_file(const std::filesystem::path& path) {
@@ -98,6 +121,18 @@ void XmlDocument::apply_override(const std::string& assignment) {
                               " elements; select one with [name]");
   pugi::xml_node target = current.front();
   pugi::xml_attribute a = target.attribute(attribute.c_str());
+  // Every attribute of <parameters> is a definition, so no schema would catch a misspelt
+  // name there: an override may only change a parameter the scene defines.
+  if (!a && target.parent() == root() && std::string(target.name()) == "parameters") {
+    std::vector<std::string> defined;
+    for (const auto& d : target.attributes()) defined.emplace_back(d.name());
+    const std::string hint = closest_name(attribute, defined);
+    std::string known;
+    for (const auto& d : defined) known += (known.empty() ? "" : ", ") + d;
+    throw InputError(cli, "the scene defines no parameter '" + attribute + "'" +
+                              (hint.empty() ? "" : " (did you mean '" + hint + "'?)") + "; defined: " +
+                              (known.empty() ? "none" : known));
+  }
   if (!a) a = target.append_attribute(attribute.c_str());
   a.set_value(value.c_str());
 }

@@ -34,6 +34,8 @@ class XmlDocument {
   static std::map<std::string, std::string> attributes(const pugi::xml_node& node);
 
  private:
+  // Refuses an attribute given twice on one element, and nesting deeper than max_depth.
+  void refuse_bad_structure(const pugi::xml_node& node) const;
   std::string text_;
   std::string name_;
   pugi::xml_document document_;
