@@ -73,6 +73,9 @@ class LandslideOutput final : public Output {
     if (prominence_ == 0) prominence_ = 2 * m.spacing;
   }
 
+  std::vector<std::string> files() const override {
+    return {"landslide.csv", "surface_profiles.csv", "horsts.csv"};
+  }
   void open(const std::filesystem::path& directory) override {
     directory_ = directory;
     history_.open(directory / "landslide.csv", "step,time,kinetic_energy,retrogression,run_out,max_displacement");

@@ -32,6 +32,7 @@ class RegionHistory final : public Output {
   std::string file_name() const {
     return parameters_.has("file") ? parameters_.string("file") : parameters_.string("region") + "_history.csv";
   }
+  std::vector<std::string> files() const override { return {file_name()}; }
   void open(const std::filesystem::path& directory) override {
     const std::string file = file_name();
     const char* axes = "xyz";
@@ -75,6 +76,7 @@ class EnergyHistory final : public Output {
            "their balance against time.";
   }
   bool needs_energy() const override { return true; }
+  std::vector<std::string> files() const override { return {file_}; }
   void open(const std::filesystem::path& directory) override {
     csv_.open(directory / file_,
               "step,time,kinetic,stored,stabilization,external_work,balance");

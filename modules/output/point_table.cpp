@@ -29,6 +29,7 @@ class PointTable final : public FieldListOutput {
     return "CSV snapshots of point positions and fields, with an index of times (for plots).";
   }
 
+  std::vector<std::string> files() const override { return {name_, name_ + "_index.csv"}; }
   void open(const std::filesystem::path& directory) override {
     directory_ = directory;
     std::filesystem::create_directories(directory_ / name_);

@@ -41,6 +41,7 @@ class VtkSeries final : public FieldListOutput {
     return "VTK .vtu snapshots in the deformed configuration plus a .pvd time series.";
   }
 
+  std::vector<std::string> files() const override { return {name_, name_ + ".pvd"}; }
   void open(const std::filesystem::path& directory) override {
     directory_ = directory;
     std::filesystem::create_directories(directory_ / name_);

@@ -121,6 +121,26 @@ TEST_CASE("a section given twice, an attribute given twice, nesting beyond 64 le
   CHECK_THAT(error_of(deep), Contains("test.xml:8: <union>") && Contains("nested deeper than 64 levels"));
 }
 
+TEST_CASE("every output file lies inside the output folder, and no two writers share one") {
+  const auto with_outputs = [](const std::string& outputs) {
+    return testing::block_scene(2, {}, "<regions><region name=\"r\"><box lower=\"0 0\" upper=\"1 1\"/></region></regions>\n"
+                                       "<outputs>" + outputs + "</outputs>\n");
+  };
+  CHECK(error_of(with_outputs("<output type=\"energy_history\"/><output type=\"vtk\"/>")) == "(no error)");
+  for (const char* escape : {"../x.csv", "/tmp/x.csv", "sub/x.csv", "..", "."})
+    CHECK_THAT(error_of(with_outputs(std::string("<output type=\"energy_history\" file=\"") + escape + "\"/>")),
+               Contains("test.xml:11: <output>") && Contains("'" + std::string(escape) + "' is not a plain file name"));
+  CHECK_THAT(error_of(with_outputs("<output type=\"vtk\"/>\n<output type=\"vtk\" every=\"0.5\"/>")),
+             Contains("test.xml:12: <output>") && Contains("'snapshots' would be written by the vtk output at line 12 "
+                                                         "and by the vtk output at line 11"));
+  CHECK_THAT(error_of(with_outputs("<output type=\"region_history\" region=\"r\" file=\"checkpoint.h5\"/>")),
+             Contains("'checkpoint.h5' would be written by the region_history output") && Contains("by the checkpoint"));
+  CHECK_THAT(error_of(with_outputs("<output type=\"energy_history\" file=\"scene.xml\"/>")),
+             Contains("by the run's copy of the scene"));
+  CHECK_THAT(error_of(testing::block_scene(2, {}, "<checkpoint file=\"../c.h5\" every=\"1\"/>\n")),
+             Contains("test.xml:10: <checkpoint>") && Contains("'../c.h5' is not a plain file name"));
+}
+
 TEST_CASE("overrides change the scene") {
   testing::Environment env;
   SceneOptions set;

@@ -21,6 +21,9 @@ class Output {
   virtual std::vector<std::string> requested_fields() const { return {}; }
   // Whether this output needs the energy ledger (kinetic, strain, external work).
   virtual bool needs_energy() const { return false; }
+  // The files and folders it creates in the output folder, as names relative to it (the
+  // scene refuses names that would leave the folder and two outputs claiming one name).
+  virtual std::vector<std::string> files() const { return {}; }
   // Creates its files inside the run's output folder.
   virtual void open(const std::filesystem::path& directory) = 0;
   virtual void write(const Model& model) = 0;

@@ -61,6 +61,7 @@ class SceneReader : private ElementReader {
     read_events(*sim);
     read_outputs(*sim);
     read_checkpoint(*sim);
+    check_output_files(*sim);
     Scene scene;
     scene.title = title_;
     scene.source = doc_.name();
@@ -491,6 +492,7 @@ class SceneReader : private ElementReader {
         Parameters p;
         auto out = create(registry_.output, n, &p);
         sim.outputs.push_back({n.attribute("type").value(), std::move(out), Schedule::from(p)});
+        output_nodes_.push_back(n);
       }
     }
     create_requested_diagnostics(sim);
@@ -506,8 +508,29 @@ class SceneReader : private ElementReader {
     sim.checkpoint.periodic = true;
     sim.checkpoint.schedule = Schedule::from(p);
     sim.checkpoint.file = p.string("file");
-    if (sim.checkpoint.file.find('/') != std::string::npos)
-      p.fail("file", "must be a plain file name (it is written inside the output folder)");
+    checkpoint_node_ = n;
+  }
+
+  // Every file a run writes lies in its output folder, and no two writers share one: a
+  // name must be a plain file or folder name (no path separator, not '.' or '..'), and
+  // is claimed once among the outputs, the checkpoint and the run's own files.
+  void check_output_files(const Simulation& sim) const {
+    std::map<std::string, std::string> claimed = {{"run_info.txt", "the run's log"},
+                                                  {"scene.xml", "the run's copy of the scene"}};
+    const auto claim = [&](const std::string& name, const pugi::xml_node& n, const std::string& what) {
+      if (name.empty() || name == "." || name == ".." || name.find_first_of("/\\") != std::string::npos)
+        throw InputError(where(n), "'" + name + "' is not a plain file name: every file of a run is written "
+                                   "inside its output folder (no '/', not '.' or '..')");
+      const auto [at, fresh] = claimed.emplace(name, what);
+      if (!fresh) throw InputError(where(n), "'" + name + "' would be written by " + what + " and by " + at->second);
+    };
+    // (A run writes its checkpoint on a signal or an instability even without <checkpoint>.)
+    claim(sim.checkpoint.file, checkpoint_node_ ? checkpoint_node_ : doc_.root(), "the checkpoint");
+    for (std::size_t k = 0; k < sim.outputs.size(); ++k) {
+      const std::string what = "the " + sim.outputs[k].type + " output at line " +
+                               std::to_string(where(output_nodes_[k]).line);
+      for (const auto& f : sim.outputs[k].output->files()) claim(f, output_nodes_[k], what);
+    }
   }
 
   // A diagnostic exists only if an output asks for one of its fields; <diagnostics> sets
@@ -563,6 +586,8 @@ class SceneReader : private ElementReader {
   std::map<std::string, int> material_index_;
   std::vector<ShapePtr> bodies_;
   std::map<std::string, Region> regions_;
+  std::vector<pugi::xml_node> output_nodes_;  // one per sim.outputs entry
+  pugi::xml_node checkpoint_node_;
 };
 
 Scene build(XmlDocument doc, Registry& registry, PluginLoader& plugins,
