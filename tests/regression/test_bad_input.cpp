@@ -141,6 +141,21 @@ TEST_CASE("every output file lies inside the output folder, and no two writers s
              Contains("test.xml:10: <checkpoint>") && Contains("'../c.h5' is not a plain file name"));
 }
 
+TEST_CASE("finite but absurd numbers: step counts beyond 1e9 and output intervals below the time step") {
+  SceneOptions set;
+  for (const char* absurd : {"integrator.end_time=1e300", "integrator.time_step=1e-300",
+                             "materials/material[m].density=1e-308", "materials/material[m].bulk_modulus=1e300"}) {
+    set.overrides = {"integrator.end_time=1", absurd};  // the base scene has end_time 0
+    INFO(absurd);
+    CHECK_THAT(error_of(good, set), Contains("test.xml:9: <integrator>") && Contains("steps, more than 1e+09"));
+  }
+  CHECK_THAT(error_of(testing::block_scene(2, {}, "<outputs><output type=\"vtk\" every=\"1e-300\"/></outputs>\n")),
+             Contains("test.xml:10: <output>") && Contains("attribute 'every'") &&
+                 Contains("1e-300 s is shorter than the time step"));
+  CHECK_THAT(error_of(testing::block_scene(2, {}, "<checkpoint every=\"1e-9\"/>\n")),
+             Contains("test.xml:10: <checkpoint>") && Contains("shorter than the time step"));
+}
+
 TEST_CASE("overrides change the scene") {
   testing::Environment env;
   SceneOptions set;

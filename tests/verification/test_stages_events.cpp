@@ -166,3 +166,18 @@ TEST_CASE("a stage that cannot reach its tolerance stops the run naming it") {
   CHECK_THROWS_WITH(scene.simulation->run(scratch.path()),
                     Catch::Contains("stage 'settle'") && Catch::Contains("not in equilibrium"));
 }
+
+TEST_CASE("a time step that does not divide end_time: the last step is shortened to land on it") {
+  testing::Environment env;
+  SceneOptions options;
+  options.overrides = {"integrator.time_step=7e-4"};  // 0.1 / 7e-4 = 142.9 steps
+  Scene scene = env.build(held_block("0"), options);
+  Simulation& sim = *scene.simulation;
+  const TemporaryDirectory scratch("periporo_last_step");
+  sim.run(scratch.path());
+  INFO("ended at t = " << sim.model.time << " after " << sim.model.step << " steps");
+  CHECK(sim.model.step == 143);
+  CHECK(sim.model.time == Approx(0.1).epsilon(1e-14));
+  // Free fall from t = 0: v = -g t at the end, not at 143 x 7e-4 = 0.1001.
+  CHECK(largest_velocity_error(sim.model, 0.0) < 1e-12 * g);
+}

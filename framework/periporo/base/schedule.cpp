@@ -1,6 +1,7 @@
 #include "periporo/base/schedule.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace periporo {
 
@@ -22,7 +23,9 @@ bool Schedule::due(long step, double t, double dt) {
   if (every_steps_ > 0 && step % every_steps_ == 0) write = true;
   if (every_ > 0 && t >= next_time_ - tolerance) {
     write = true;
-    while (next_time_ <= t + tolerance) next_time_ += every_;
+    // The next multiple of `every` after t: computed, not counted up to (an interval far
+    // below t would take forever, or never move next_time_ at all).
+    next_time_ = every_ * (std::floor((t + tolerance) / every_) + 1.0);
   }
   while (next_at_ < at_.size() && t >= at_[next_at_] - tolerance) {
     write = true;

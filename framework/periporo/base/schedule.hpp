@@ -16,6 +16,8 @@ class Schedule {
 
   // Whether a write is due at (step, t), given the step size dt. Call once per step.
   bool due(long step, double t, double dt);
+  // The `every` interval (s), 0 if none.
+  double interval() const { return every_; }
 
  private:
   double every_ = 0;

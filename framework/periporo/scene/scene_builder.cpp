@@ -394,6 +394,8 @@ class SceneReader : private ElementReader {
     std::string origin;  // "scene ..." or "auto ..."
   };
 
+  static constexpr double kMaxSteps = 1e9;
+
   TimeStepping read_time_stepping(const pugi::xml_node& n, const Model& m) const {
     expect_children(n, {});
     Parameters p;
@@ -417,6 +419,15 @@ class SceneReader : private ElementReader {
     }
     if (!(ts.time_step > 0) || !std::isfinite(ts.time_step))
       throw InputError(where(n), "the time step is not a positive finite number");
+    // Counted in floating point, so that an absurd ratio is reported, not overflowed.
+    const double steps = ts.end_time / ts.time_step;
+    if (steps > kMaxSteps) {
+      std::ostringstream why;
+      why << "end_time " << ts.end_time << " s at a time step of " << ts.time_step << " s [" << ts.origin
+          << "] is " << steps << " steps, more than " << kMaxSteps
+          << " (months of computing); check end_time, time_step and the material's stiffness and density";
+      throw InputError(where(n), why.str());
+    }
     return ts;
   }
 
@@ -491,7 +502,7 @@ class SceneReader : private ElementReader {
       for (const auto& n : section.children("output")) {
         Parameters p;
         auto out = create(registry_.output, n, &p);
-        sim.outputs.push_back({n.attribute("type").value(), std::move(out), Schedule::from(p)});
+        sim.outputs.push_back({n.attribute("type").value(), std::move(out), schedule(p, sim)});
         output_nodes_.push_back(n);
       }
     }
@@ -500,13 +511,25 @@ class SceneReader : private ElementReader {
     for (auto& o : sim.outputs) o.output->bind(context);
   }
 
+  // A schedule finer than the time step would write at every step (and, far finer, loop).
+  static Schedule schedule(const Parameters& p, const Simulation& sim) {
+    Schedule s = Schedule::from(p);
+    if (s.interval() > 0 && s.interval() < sim.time_step) {
+      std::ostringstream why;
+      why << s.interval() << " s is shorter than the time step " << sim.time_step
+          << " s; every_steps=\"1\" writes at every step";
+      p.fail("every", why.str());
+    }
+    return s;
+  }
+
   void read_checkpoint(Simulation& sim) {
     const auto n = doc_.root().child("checkpoint");
     if (!n) return;
     expect_children(n, {});
     const Parameters p = params(n, scene_schema::checkpoint());
     sim.checkpoint.periodic = true;
-    sim.checkpoint.schedule = Schedule::from(p);
+    sim.checkpoint.schedule = schedule(p, sim);
     sim.checkpoint.file = p.string("file");
     checkpoint_node_ = n;
   }

@@ -151,7 +151,8 @@ int Simulation::run(const std::filesystem::path& directory,
         model.compute_body_force(model.time);
         model.assemble_acceleration(model.time);
       }
-      integrator->step(model, time_step);
+      // The last step lands on end_time exactly, also when time_step does not divide it.
+      integrator->step(model, n + 1 == steps ? end_time - model.time : time_step);
     } catch (const RunError& e) {
       stop_with_last_good_state(e);  // the integrator left the model at the start of the step
     }
