@@ -19,5 +19,5 @@ add_library(periporo_modules OBJECT
   landslide/landslide_output.cpp
 )
 target_include_directories(periporo_modules PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(periporo_modules PUBLIC periporo_core PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+target_link_libraries(periporo_modules PUBLIC periporo_core PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonMisc VTK::IOXML)
 periporo_target_options(periporo_modules)

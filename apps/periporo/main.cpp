@@ -30,7 +30,7 @@ const char* kUsage =
     "  --restart F    continue the run of checkpoint F (same scene and version) in its folder\n"
     "\n"
     "exit codes: 0 success, 1 the run failed, 2 bad input, 128+N stopped by signal N after\n"
-    "a checkpoint (130 for SIGINT, 143 for SIGTERM)\n"
+    "a checkpoint (129 for SIGHUP, 130 for SIGINT, 143 for SIGTERM)\n"
     "plugins are searched in <plugins path=...> of the scene, PERIPORO_PLUGIN_PATH, and the\n"
     "program's installation and build folders\n";
 

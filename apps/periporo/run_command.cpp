@@ -186,12 +186,17 @@ int run_command(const RunOptions& options) {
   control.scene_text = scene.text;
   control.stop_signal = &stop_signal;
   control.resume = restarting;
+  // A closed terminal (SIGHUP) stops the run like SIGTERM: with a checkpoint.
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
-  // Test hook: PERIPORO_TEST_STOP_AFTER_STEPS=N sends SIGTERM to this process after step N,
-  // so that tests interrupt a run at a known step through the real signal path.
-  const char* stop_after = std::getenv("PERIPORO_TEST_STOP_AFTER_STEPS");
-  const long stop_step = stop_after ? std::atol(stop_after) : -1;
+  std::signal(SIGHUP, on_stop_signal);
+  // Test hook: PERIPORO_TEST_STOP_AFTER_STEPS=N sends SIGTERM (or the signal number in
+  // PERIPORO_TEST_STOP_SIGNAL) to this process after step N of the main run (stage:N: of a
+  // stage), so that tests interrupt a run at a known step through the real signal path.
+  const std::string stop_after = std::getenv("PERIPORO_TEST_STOP_AFTER_STEPS") ? std::getenv("PERIPORO_TEST_STOP_AFTER_STEPS") : "";
+  const bool stop_in_stage = stop_after.rfind("stage:", 0) == 0;
+  const long stop_step = stop_after.empty() ? -1 : std::atol(stop_after.c_str() + (stop_in_stage ? 6 : 0));
+  const int stop_with = std::getenv("PERIPORO_TEST_STOP_SIGNAL") ? std::atoi(std::getenv("PERIPORO_TEST_STOP_SIGNAL")) : SIGTERM;
   int stopped = 0;
   std::size_t reported = 0;  // stage reports printed so far
   auto main_start = start;   // the main run's first step (after any stage)
@@ -210,7 +215,7 @@ int run_command(const RunOptions& options) {
                     << " J, out-of-balance " << r.out_of_balance << (r.moved > 0 ? ", re-referenced" : "") << "\n";
       }
       progress.update(p);
-      if (p.stage.empty() && p.step == stop_step) std::raise(SIGTERM);
+      if (p.stage.empty() != stop_in_stage && p.step == stop_step) std::raise(stop_with);
     }, control);
   } catch (const RunError& e) {
     progress.finish();
@@ -223,9 +228,15 @@ int run_command(const RunOptions& options) {
   }
   progress.finish();
   if (stopped) {
-    std::cerr << "periporo: stopped by signal " << stopped << " at step " << sim.model.step << " (t = "
-              << sim.model.time << " s); checkpoint " << (dir / sim.checkpoint.file).string()
-              << " written; continue with --restart\n";
+    if (!restarting && sim.stage_reports.size() < sim.stages.size()) {  // stages are not checkpointed
+      std::cerr << "periporo: stopped by signal " << stopped << " during stage '"
+                << sim.stages[sim.stage_reports.size()].name << "' (t = " << sim.model.time
+                << " s); no checkpoint is written before the main run begins: run the scene again (--overwrite reuses this folder)\n";
+    } else {
+      std::cerr << "periporo: stopped by signal " << stopped << " at step " << sim.model.step << " (t = "
+                << sim.model.time << " s); checkpoint " << (dir / sim.checkpoint.file).string()
+                << " written; continue with --restart\n";
+    }
     return 128 + stopped;
   }
   const auto now = std::chrono::steady_clock::now();

@@ -73,22 +73,25 @@ class LandslideOutput final : public Output {
     if (prominence_ == 0) prominence_ = 2 * m.spacing;
   }
 
+  static constexpr const char* kHistoryHeader = "step,time,kinetic_energy,retrogression,run_out,max_displacement";
+  static constexpr const char* kProfilesHeader = "step,time,x,height";
+  static constexpr const char* kHorstsHeader = "step,time,x,height,left_flank_deg,right_flank_deg,apex_deg";
   std::vector<std::string> files() const override {
     return {"landslide.csv", "surface_profiles.csv", "horsts.csv"};
   }
   void open(const std::filesystem::path& directory) override {
     directory_ = directory;
-    history_.open(directory / "landslide.csv", "step,time,kinetic_energy,retrogression,run_out,max_displacement");
     // retrogression: the largest so far (the scarp does not heal)
-    profiles_.open(directory / "surface_profiles.csv", "step,time,x,height");
-    horsts_.open(directory / "horsts.csv", "step,time,x,height,left_flank_deg,right_flank_deg,apex_deg");
+    history_.open(directory / "landslide.csv", kHistoryHeader);
+    profiles_.open(directory / "surface_profiles.csv", kProfilesHeader);
+    horsts_.open(directory / "horsts.csv", kHorstsHeader);
     start_ = std::chrono::steady_clock::now();
   }
   void resume(const std::filesystem::path& directory, const Model& m) override {
     directory_ = directory;
-    history_.resume(directory / "landslide.csv", m.step);
-    profiles_.resume(directory / "surface_profiles.csv", m.step);
-    horsts_.resume(directory / "horsts.csv", m.step);
+    history_.resume(directory / "landslide.csv", m.step, kHistoryHeader);
+    profiles_.resume(directory / "surface_profiles.csv", m.step, kProfilesHeader);
+    horsts_.resume(directory / "horsts.csv", m.step, kHorstsHeader);
     // The kinetic-energy samples so far (for the collapses) and the profiles written.
     std::ifstream start(directory / "landslide_start.csv");
     std::string line;

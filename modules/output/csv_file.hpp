@@ -13,8 +13,8 @@ namespace periporo {
 class CsvFile {
  public:
   // Continues an existing file: keeps its rows up to `step`, appends after them.
-  void resume(const std::filesystem::path& path, long step) {
-    truncate_csv_after_step(path, step);
+  void resume(const std::filesystem::path& path, long step, const std::string& header = "") {
+    truncate_csv_after_step(path, step, header);
     path_ = path;
     out_.open(path, std::ios::app);
     if (!out_) throw RunError("cannot append to " + path.string());
@@ -27,12 +27,14 @@ class CsvFile {
     out_.open(path);
     if (!out_) throw RunError("cannot create " + path.string());
     out_ << header << "\n" << std::setprecision(12);
+    out_.flush();  // a run killed before its first row still leaves the header
+    if (!out_) throw_write_error(path_);
   }
   std::ofstream& row() { return out_; }
   void end_row() {
     out_ << "\n";
     out_.flush();
-    if (!out_) throw RunError("could not write " + path_.string());
+    if (!out_) throw_write_error(path_);
   }
 
  private:

@@ -33,16 +33,16 @@ class RegionHistory final : public Output {
     return parameters_.has("file") ? parameters_.string("file") : parameters_.string("region") + "_history.csv";
   }
   std::vector<std::string> files() const override { return {file_name()}; }
-  void open(const std::filesystem::path& directory) override {
-    const std::string file = file_name();
+  std::string header() const {
     const char* axes = "xyz";
     std::string header = "step,time";
     for (int d = 0; d < dimension_; ++d) header += std::string(",mean_u") + axes[d];
     for (int d = 0; d < dimension_; ++d) header += std::string(",reaction_") + axes[d];
-    csv_.open(directory / file, header);
+    return header;
   }
+  void open(const std::filesystem::path& directory) override { csv_.open(directory / file_name(), header()); }
   void resume(const std::filesystem::path& directory, const Model& m) override {
-    csv_.resume(directory / file_name(), m.step);
+    csv_.resume(directory / file_name(), m.step, header());
   }
   void write(const Model& m) override {
     Vec3 mean = Vec3::Zero();
@@ -78,12 +78,12 @@ class EnergyHistory final : public Output {
   bool needs_energy() const override { return true; }
   std::vector<std::string> files() const override { return {file_}; }
   void open(const std::filesystem::path& directory) override {
-    csv_.open(directory / file_,
-              "step,time,kinetic,stored,stabilization,external_work,balance");
+    csv_.open(directory / file_, kHeader);
   }
   void resume(const std::filesystem::path& directory, const Model& m) override {
-    csv_.resume(directory / file_, m.step);
+    csv_.resume(directory / file_, m.step, kHeader);
   }
+  static constexpr const char* kHeader = "step,time,kinetic,stored,stabilization,external_work,balance";
   void write(const Model& m) override {
     const double kinetic = m.kinetic_energy(), stored = m.stored_energy();
     auto& row = csv_.row();

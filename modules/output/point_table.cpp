@@ -34,12 +34,15 @@ class PointTable final : public FieldListOutput {
     directory_ = directory;
     std::filesystem::create_directories(directory_ / name_);
     index_.open(directory_ / (name_ + "_index.csv"));
-    index_ << "step,time,file\n" << std::setprecision(17);
+    index_ << kIndexHeader << "\n" << std::setprecision(17);
+    index_.flush();
+    if (!index_) throw_write_error(directory_ / (name_ + "_index.csv"));
   }
 
   void resume(const std::filesystem::path& directory, const Model& m) override {
     directory_ = directory;
-    count_ = static_cast<int>(truncate_csv_after_step(directory_ / (name_ + "_index.csv"), m.step));
+    truncate_csv_after_step(directory_ / (name_ + "_index.csv"), m.step, kIndexHeader);
+    count_ = next_piece_index(directory_ / name_, name_, ".csv");
     index_.open(directory_ / (name_ + "_index.csv"), std::ios::app);
     index_ << std::setprecision(17);
   }
@@ -49,7 +52,7 @@ class PointTable final : public FieldListOutput {
     file << name_ << "_" << std::setw(6) << std::setfill('0') << count_++ << ".csv";
     const std::filesystem::path relative = std::filesystem::path(name_) / file.str();
     std::ofstream out(directory_ / relative);
-    out << std::setprecision(10);
+    out << std::setprecision(17);  // round-trips a double
     const char* axes = "xyz";
     for (int d = 0; d < m.dimension; ++d) out << (d ? "," : "") << axes[d];
     for (int d = 0; d < m.dimension; ++d) out << ",X" << axes[d];
@@ -70,9 +73,11 @@ class PointTable final : public FieldListOutput {
         for (int c = 0; c < components[f]; ++c) out << "," << values[f][components[f] * i + c];
       out << "\n";
     }
-    if (!out) throw RunError("could not write " + (directory_ / relative).string());
+    out.close();
+    if (out.fail()) throw_write_error(directory_ / relative);
     index_ << m.step << "," << m.time << "," << relative.string() << "\n";
     index_.flush();
+    if (!index_) throw_write_error(directory_ / (name_ + "_index.csv"));
   }
 
  private:
@@ -84,6 +89,7 @@ class PointTable final : public FieldListOutput {
     return components == 1 ? "" : "_" + std::to_string(c);
   }
 
+  static constexpr const char* kIndexHeader = "step,time,file";
   std::filesystem::path directory_;
   std::ofstream index_;
   int count_ = 0;

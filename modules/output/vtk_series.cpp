@@ -4,7 +4,9 @@
 // every snapshot, so it is valid even if the run stops early.
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkNew.h>
+#include <vtkObject.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
@@ -16,6 +18,8 @@
 #include <sstream>
 
 #include "modules/output/field_list_output.hpp"
+#include "modules/output/output_file.hpp"
+#include "modules/output/resume_files.hpp"
 #include "periporo/base/registry.hpp"
 #include "periporo/interfaces/output.hpp"
 #include "periporo/simulation/setup_context.hpp"
@@ -25,7 +29,9 @@ namespace {
 
 class VtkSeries final : public FieldListOutput {
  public:
-  explicit VtkSeries(const Parameters& p) : FieldListOutput(p) {}
+  explicit VtkSeries(const Parameters& p) : FieldListOutput(p) {
+    vtkObject::GlobalWarningDisplayOff();  // its failures are reported by write_grid, in one line
+  }
   static ParameterSchema schema() {
     ParameterSchema s;
     s.string("name", "Base name: NAME.pvd and NAME/NAME_000000.vtu ...").default_value("snapshots");
@@ -48,7 +54,9 @@ class VtkSeries final : public FieldListOutput {
   }
 
   // Reloads the collection of the interrupted run, keeping the snapshots up to the
-  // checkpoint time; later snapshot files are overwritten as the run proceeds.
+  // checkpoint time and deleting the later ones it lists (the run redoes that part). New
+  // pieces are numbered after every piece still in the folder, so none of the run before
+  // the checkpoint is overwritten, even if the collection was lost.
   void resume(const std::filesystem::path& directory, const Model& m) override {
     directory_ = directory;
     std::ifstream in(directory_ / (name_ + ".pvd"));
@@ -58,13 +66,16 @@ class VtkSeries final : public FieldListOutput {
       if (t == std::string::npos || f == std::string::npos) continue;
       const double time = std::stod(line.substr(t + 10));
       const std::string file = line.substr(f + 6, line.find('"', f + 6) - f - 6);
+      const bool ours = file.find("..") == std::string::npos && file.rfind(name_ + "/", 0) == 0;
       if (time <= m.time) entries_.push_back({time, file});
+      else if (ours) std::filesystem::remove(directory_ / file);
     }
+    next_index_ = next_piece_index(directory_ / name_, name_, ".vtu");
   }
 
   void write(const Model& m) override {
     std::ostringstream file;
-    file << name_ << "_" << std::setw(6) << std::setfill('0') << entries_.size() << ".vtu";
+    file << name_ << "_" << std::setw(6) << std::setfill('0') << next_index_++ << ".vtu";
     const std::filesystem::path relative = std::filesystem::path(name_) / file.str();
     write_grid(m, directory_ / relative);
     entries_.push_back({m.time, relative.string()});
@@ -104,27 +115,32 @@ class VtkSeries final : public FieldListOutput {
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();
     writer->SetCompressorTypeToZLib();
-    if (writer->Write() != 1) throw RunError("could not write " + path.string());
+    // VTK reports failures (a full disk among them) through its error code, not always
+    // through the return value, and prints pages of its own; both are replaced by one line.
+    if (writer->Write() != 1 || writer->GetErrorCode() != vtkErrorCode::NoError) {
+      const unsigned long code = writer->GetErrorCode();
+      std::error_code ignored;
+      std::filesystem::remove(path, ignored);  // a cut-short piece is worse than none
+      throw RunError("could not write " + path.string() + ": " +
+                     (code == vtkErrorCode::OutOfDiskSpaceError ? std::string("No space left on device")
+                                                                : vtkErrorCode::GetStringFromErrorCode(code)));
+    }
   }
 
   void write_collection() const {
-    const std::filesystem::path pvd = directory_ / (name_ + ".pvd");
-    const std::filesystem::path tmp = directory_ / (name_ + ".pvd.tmp");
-    {
-      std::ofstream out(tmp);
+    write_atomically(directory_ / (name_ + ".pvd"), [&](std::ostream& out) {
       out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
           << "  <Collection>\n";
       out << std::setprecision(17);
       for (const auto& [t, file] : entries_)
         out << "    <DataSet timestep=\"" << t << "\" part=\"0\" file=\"" << file << "\"/>\n";
       out << "  </Collection>\n</VTKFile>\n";
-      if (!out) throw RunError("could not write " + tmp.string());
-    }
-    std::filesystem::rename(tmp, pvd);  // atomic: readers never see a half-written file
+    });
   }
 
   std::filesystem::path directory_;
   std::vector<std::pair<double, std::string>> entries_;
+  int next_index_ = 0;
 };
 
 const BuiltinRegistration registration([](Registry& r) { r.output.add<VtkSeries>("vtk"); });

@@ -44,3 +44,7 @@ set_tests_properties("cli: each instability stops the run with its last good sta
 add_test(NAME "cli: the tutorial and the triaxial path write numbers that match their references"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/numbers.sh $<TARGET_FILE:periporo> ${PROJECT_SOURCE_DIR})
 set_tests_properties("cli: the tutorial and the triaxial path write numbers that match their references" PROPERTIES LABELS cli)
+
+add_test(NAME "cli: a full disk, a lost collection, a cut CSV, SIGHUP and a signal during a stage"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_failures.sh $<TARGET_FILE:periporo> ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: a full disk, a lost collection, a cut CSV, SIGHUP and a signal during a stage" PROPERTIES LABELS cli)
