@@ -72,7 +72,10 @@ int main(int argc, char** argv) {
       return argv[++k];
     };
     try {
-      if (a == "-o" || a == "--output") options.output_directory = value("a folder");
+      if (a == "-o" || a == "--output") {
+        options.output_directory = value("a folder");
+        if (options.output_directory.empty()) throw std::invalid_argument(a + " needs a folder, not an empty name");
+      }
       else if (a == "--threads") {
         const std::string n = value("a number");
         char* end = nullptr;

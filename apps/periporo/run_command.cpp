@@ -168,6 +168,9 @@ int run_command(const RunOptions& options) {
                                                     static_cast<std::size_t>(options.threads));
   const int used_threads = static_cast<int>(
       tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
+  if (options.threads > used_threads && !options.quiet)  // TBB caps the request; say so
+    std::cerr << "periporo: note: --threads " << options.threads << " asked, " << used_threads
+              << " available (TBB's limit on this machine)\n";
   const std::string summary = describe(scene);
   if (!restarting) {
     std::ofstream(dir / "scene.xml") << scene.text;

@@ -25,7 +25,10 @@ namespace {
 class ExplicitNewmark final : public Integrator {
  public:
   explicit ExplicitNewmark(const Parameters& p)
-      : damping_(p.string("damping")), alpha_(p.real("damping_coefficient")), max_speed_(p.real("max_speed")) {
+      : damping_(p.string("damping")),
+        alpha_(p.real("damping_coefficient")),
+        max_speed_(p.real("max_speed")),
+        deformation_bound_(p.real("deformation_bound")) {
     if (damping_ == "adaptive") alpha_ = 0;  // measured from the first step on
     else if (damping_ != "none" && alpha_ == 0)
       p.fail("damping_coefficient", "must be positive when damping = " + damping_);
@@ -45,6 +48,11 @@ class ExplicitNewmark final : public Integrator {
                                "non-finite velocities always stop it).")
         .non_negative()
         .default_value("0");
+    s.real("deformation_bound", "", "A point whose volume ratio J or RMS principal stretch leaves [1/b, b] stops "
+                                    "the run as unstable: a lattice coming apart is not a physical state "
+                                    "(0: only J <= 0 stops it).")
+        .non_negative()
+        .default_value("10");
     return s;
   }
   static const char* summary() {
@@ -52,6 +60,7 @@ class ExplicitNewmark final : public Integrator {
   }
 
   void initialize(Model& m) override {
+    m.deformation_bound = deformation_bound_;
     m.update_positions();
     m.compute_internal_force(0.0);
     m.compute_body_force(m.time);
@@ -171,6 +180,7 @@ class ExplicitNewmark final : public Integrator {
   std::string damping_;
   double alpha_;  // adaptive: the value measured at the last step
   double max_speed_;
+  double deformation_bound_;
   StepSnapshot start_;
 };
 

@@ -21,6 +21,8 @@ periporo_cli_test("unknown type lists names" 2 "unknown boundary condition type 
 periporo_cli_test("missing plugin" 2 "plugin 'elastc' not found" -- check ${data}/missing_plugin.xml)
 periporo_cli_test("missing scene file" 2 "cannot open the scene file" -- check ${data}/does_not_exist.xml)
 periporo_cli_test("bad thread count" 2 "--threads needs a positive integer" -- run ${data}/bad_attribute.xml --threads 0)
+periporo_cli_test("an empty output folder name is refused" 2 "-o needs a folder, not an empty name" -- run ${PROJECT_SOURCE_DIR}/examples/tutorial/compression_block.xml -o @EMPTY@)
+periporo_cli_test("more threads than TBB allows are reported" 0 "--threads 1000 asked, [0-9]+ available" -- run ${PROJECT_SOURCE_DIR}/examples/tutorial/compression_block.xml --threads 1000 --set integrator.end_time=0.01 -o @OUT@)
 periporo_cli_test("existing output folder is refused" 2 "already holds files" -- run ${PROJECT_SOURCE_DIR}/examples/tutorial/compression_block.xml -o @FULL@)
 periporo_cli_test("--overwrite spares a folder that is not a run's" 2 "not a periporo output folder \\(no run_info.txt\\): refusing" -- run ${PROJECT_SOURCE_DIR}/examples/tutorial/compression_block.xml -o @FULL@ --overwrite)
 periporo_cli_test("unstable run stops with its last good state" 1 "the last good state \\(step [0-9]+, t = " -- run ${PROJECT_SOURCE_DIR}/examples/tutorial/compression_block.xml --set integrator.time_step=0.004 -o @OUT@)

@@ -3,7 +3,7 @@
 # Runs EXE ARGS, checks the exit code and that the output matches REGEX (extended).
 # @OUT@ in ARGS becomes a fresh output folder that must stay absent when CODE is 2;
 # @FULL@ becomes a folder that already holds a file (which must survive);
-# "@DIFF@ FILE" compares `EXE list --markdown` with FILE.
+# @EMPTY@ becomes an empty argument (CMake drops ""); "@DIFF@ FILE" compares `EXE list --markdown` with FILE.
 set -u
 exe=$1 code=$2 regex=$3
 shift 4
@@ -13,6 +13,7 @@ args=()
 for a in "$@"; do
   case $a in
     @OUT@) args+=("$work/out") ;;
+    @EMPTY@) args+=("") ;;
     @FULL@) mkdir -p "$work/full" && echo earlier > "$work/full/keep.txt" && args+=("$work/full") ;;
     *) args+=("$a") ;;
   esac

@@ -37,3 +37,5 @@ expect_unstable() {  # NAME PATTERN SCENE ARGS...
 expect_unstable inverted "J = det F = .*must be positive and finite" "$tutorial" --set integrator.time_step=0.004
 expect_unstable too_fast "moves at .* m/s, above the bound max_speed = 0.01" "$tutorial" --set integrator.max_speed=0.01
 expect_unstable non_finite "non-finite velocity or acceleration" "$src/tests/cli/scenes/nonfinite.xml"
+expect_unstable deformation_bound "has J = 0.99.* outside \\[0.999.*, 1.001\\] \\(deformation_bound of the integrator\\)" "$tutorial" --set integrator.deformation_bound=1.001
+expect_unstable energy_overflow "(kinetic energy is not finite|must be positive and finite)" "$src/tests/cli/scenes/nonfinite.xml" --set "boundary_conditions/boundary[body_force].acceleration=0 -1e300"

@@ -44,7 +44,17 @@ void record_first(std::atomic<Size>& first, Size i) {
   }
 }
 
-// F for points [begin, end); the first point with det F <= 0 goes into first_bad.
+// Whether F (D x D) lies within the physically meaningful range of the model's bound.
+template <int D>
+PERIPORO_ALWAYS_INLINE bool within_bound(const Mat<D>& F, double J, double bound) {
+  if (!(J > 0.0) || !std::isfinite(J)) return false;
+  if (bound <= 0) return true;
+  const double stretch2 = (F.squaredNorm() + (D == 2 ? 1.0 : 0.0)) / 3.0;
+  return J <= bound && J * bound >= 1.0 && stretch2 <= bound * bound;
+}
+
+// F for points [begin, end); the first point with det F <= 0 (or outside the deformation
+// bound) goes into first_bad.
 template <int D>
 PERIPORO_ALWAYS_INLINE void gradient_chunk(Model& m, Size begin, Size end, std::atomic<Size>& first_bad) {
   for (Size i = begin; i < end; ++i) {
@@ -55,7 +65,7 @@ PERIPORO_ALWAYS_INLINE void gradient_chunk(Model& m, Size begin, Size end, std::
     const Mat<D> F = bond_moment<D>(m, m.position.data(), i) *
                      mat_at<D>(m.shape_tensor_inverse.data(), i);
     const double J = F.determinant();
-    if (!(J > 0.0) || !std::isfinite(J)) record_first(first_bad, i);
+    if (!within_bound<D>(F, J, m.deformation_bound)) record_first(first_bad, i);
     m.deformation_gradient[i] = embed<D>(F, 1.0);
   }
 }
@@ -73,11 +83,16 @@ template <int D>
   msg << "during step " << m.step + 1 << " (from t = " << m.time << " s): point " << i
       << " at reference (";
   for (int d = 0; d < D; ++d) msg << (d ? ", " : "") << m.reference_position[D * i + d];
-  if (!m.deformation_gradient[i].allFinite())
+  const Mat3& F = m.deformation_gradient[i];
+  const double J = F.determinant(), b = m.deformation_bound;
+  if (!F.allFinite())
     msg << ") has a non-finite deformation gradient F: the run went unstable";
+  else if (!(J > 0))
+    msg << ") has J = det F = " << J << " (must be positive and finite): the body inverted or the run went unstable";
   else
-    msg << ") has J = det F = " << m.deformation_gradient[i].determinant()
-        << " (must be positive and finite): the body inverted or the run went unstable";
+    msg << ") has J = " << J << " and an RMS stretch of " << std::sqrt(F.squaredNorm() / 3)
+        << ", outside [" << 1 / b << ", " << b << "] (deformation_bound of the integrator): the lattice came "
+        << "apart or the run went unstable (or raise the bound)";
   throw RunError(msg.str());
 }
 

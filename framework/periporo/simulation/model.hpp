@@ -72,6 +72,9 @@ class Model {
   int dimension = 2;
   double spacing = 0;  // dx
   double horizon = 0;  // delta
+  // A point whose J or RMS principal stretch sqrt(|F|^2 / 3) leaves [1/b, b] stops the run
+  // as unstable (b = deformation_bound; 0: only J <= 0 does). Set by the integrator.
+  double deformation_bound = 0;
   Stabilization stabilization;
   BondFailure bond_failure;
   Size broken_bonds = 0;       // bond directions broken so far

@@ -70,6 +70,7 @@ void check_motion(const Model& m, double max_speed) {
         v2 += m.velocity[d] * m.velocity[d];
         finite = finite && std::isfinite(m.velocity[d]) && std::isfinite(m.acceleration[d]);
       }
+      finite = finite && std::isfinite(v2);  // a finite speed whose kinetic energy overflows
       if (!finite || (max_speed > 0 && v2 > max_speed * max_speed)) {
         Size seen = first.load();
         while (i < seen && !first.compare_exchange_weak(seen, i)) {
@@ -89,6 +90,9 @@ void check_motion(const Model& m, double max_speed) {
   if (!(v.allFinite() && a.allFinite()))
     msg << "has a non-finite velocity or acceleration (v = " << v.transpose() << ", a = " << a.transpose()
         << "): the run went unstable";
+  else if (!std::isfinite(v.squaredNorm()))
+    msg << "moves so fast (v = " << v.transpose() << " m/s) that its kinetic energy is not finite: the run "
+        << "went unstable, or a load is absurd";
   else
     msg << "moves at " << v.norm() << " m/s, above the bound max_speed = " << max_speed
         << " m/s of the integrator: the run went unstable (or raise the bound)";
