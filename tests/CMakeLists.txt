@@ -64,6 +64,7 @@ target_link_libraries(test_verification PRIVATE periporo_verification)
 periporo_test_suite(regression
   regression/test_determinism.cpp
   regression/test_bad_input.cpp
+  regression/test_checkpoint_damage.cpp
   regression/test_shear_bands.cpp
   regression/test_sainte_monique.cpp)
 

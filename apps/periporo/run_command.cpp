@@ -134,6 +134,11 @@ bool restore(const RunOptions& options, Scene& scene, std::string& problem) {
               std::to_string(line + 1) + " of the scene as run was\n  " + la + "\nand is now\n  " + lb;
     return false;
   }
+  problem = checkpoint_outside_run(info, *scene.simulation);
+  if (!problem.empty()) {
+    problem = options.restart + ": " + problem;
+    return false;
+  }
   restore_checkpoint(*scene.simulation, options.restart);
   return true;
 }

@@ -2,7 +2,11 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
+#include <cmath>
 #include <csignal>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <vector>
 
@@ -38,6 +42,20 @@ void check(herr_t status, const std::string& what) {
   if (status < 0) throw RunError("checkpoint: HDF5 failed to " + what);
 }
 
+// FNV-1a (64 bit) of the bytes of the values, in hexadecimal: a flipped byte anywhere in
+// a dataset changes it. (Not a defence against deliberate forgery; against damage.)
+std::string checksum(const double* data, std::size_t n) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;  // the FNV-1a 64-bit offset basis and prime
+  const auto* bytes = reinterpret_cast<const unsigned char*>(data);
+  for (std::size_t k = 0; k < n * sizeof(double); ++k) hash = (hash ^ bytes[k]) * 0x100000001b3ULL;
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
+void write_string(hid_t object, const std::string& name, const std::string& value);
+std::string read_string(hid_t object, const std::string& name, const fs::path& path);
+
 void write_doubles(hid_t file, const std::string& name, const double* data, std::size_t n) {
   const hsize_t dims[1] = {static_cast<hsize_t>(n)};
   Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);
@@ -45,6 +63,7 @@ void write_doubles(hid_t file, const std::string& name, const double* data, std:
              H5Dclose);
   if (!set.ok()) throw RunError("checkpoint: cannot create dataset " + name);
   if (n > 0) check(H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
+  write_string(set.get(), "checksum", checksum(data, n));
 }
 
 std::vector<double> read_doubles(hid_t file, const std::string& name, const fs::path& path) {
@@ -54,7 +73,19 @@ std::vector<double> read_doubles(hid_t file, const std::string& name, const fs::
   const hssize_t n = H5Sget_simple_extent_npoints(space.get());
   std::vector<double> out(static_cast<std::size_t>(n));
   if (n > 0) check(H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read " + name);
+  if (read_string(set.get(), "checksum", path) != checksum(out.data(), out.size()))
+    throw InputError(path.string() + ": dataset '" + name + "' does not match its checksum: the checkpoint is damaged");
   return out;
+}
+
+// Attributes that say what a dataset holds, for readers other than periporo (h5py).
+void describe(hid_t file, const std::string& name, const std::string& layout, const std::string& units,
+              const std::string& meaning) {
+  Handle set(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!set.ok()) return;
+  write_string(set.get(), "layout", layout);
+  write_string(set.get(), "units", units);
+  write_string(set.get(), "description", meaning);
 }
 
 void write_string(hid_t file, const std::string& name, const std::string& value) {
@@ -66,6 +97,7 @@ void write_string(hid_t file, const std::string& name, const std::string& value)
 }
 
 std::string read_string(hid_t file, const std::string& name, const fs::path& path) {
+  if (H5Aexists(file, name.c_str()) <= 0) throw InputError(path.string() + ": checkpoint lacks '" + name + "'");
   Handle attribute(H5Aopen(file, name.c_str(), H5P_DEFAULT), H5Aclose);
   if (!attribute.ok()) throw InputError(path.string() + ": checkpoint lacks '" + name + "'");
   Handle type(H5Aget_type(attribute.get()), H5Tclose);
@@ -113,6 +145,49 @@ void for_each_array(Model& m, Visit&& visit) {
   if (m.bond_failure.critical_stretch > 0) visit("bond_weight", m.bonds.weight.data(), m.bonds.weight.size());
 }
 
+// The layout, units and meaning of every dataset (docs/user-guide.md, "Checkpoints").
+void describe_datasets(hid_t file, const Model& m) {
+  const std::string D = std::to_string(m.dimension);
+  const std::string vector = "points x " + D + " (x y" + (m.dimension == 3 ? " z" : "") + " per point)";
+  const std::string tensor = "points x 9 (3 x 3 per point, column-major: xx yx zx xy yy zy xz yz zz)";
+  const std::string per = m.dimension == 2 ? " per unit thickness" : "";
+  describe(file, "step", "1", "-", "steps taken in the main run (an integer)");
+  describe(file, "time", "1", "s", "simulated time");
+  describe(file, "external_work", "1", "J" + per, "work of the external forces so far (energy ledger)");
+  describe(file, "previous_external_force", vector, "N/m^3", "external force density of the last step (ledger)");
+  describe(file, "damping_force", vector, "N/m^3", "damping force density of the last step");
+  describe(file, "reference_position", vector, "m", "reference positions X (moved by re-referencing)");
+  describe(file, "shape_tensor_inverse", "points x " + D + " x " + D + " (column-major)", "1/m^(" + D + "+2)",
+           "inverse shape tensor K^-1 of each family");
+  describe(file, "reference_weighted_volume", "points", "m^(" + D + "+2)", "trace of K");
+  describe(file, "elastic_stabilization_modulus", "points", "see docs/theory.md 3", "G of the elastic state");
+  describe(file, "stabilization_modulus", "points", "see docs/theory.md 3", "G of the current step");
+  describe(file, "displacement", vector, "m", "u = x - X");
+  describe(file, "velocity", vector, "m/s", "v");
+  describe(file, "acceleration", vector, "m/s^2", "a");
+  describe(file, "position", vector, "m", "x");
+  describe(file, "force_density", vector, "N/m^3", "internal force density L");
+  describe(file, "body_force", vector, "N/m^3", "body force density b");
+  describe(file, "deformation_gradient", tensor, "-", "F of each point");
+  describe(file, "previous_deformation_gradient", tensor, "-", "F of the previous step");
+  describe(file, "piola_stress", tensor, "Pa", "first Piola-Kirchhoff stress P");
+  const std::string bonds = "integration points (undirected bonds) x 9 (3 x 3, column-major)";
+  describe(file, "bond_deformation_gradient", bonds, "-", "F of each bond (bond-associated formulation)");
+  describe(file, "previous_bond_deformation_gradient", bonds, "-", "bond F of the previous step");
+  describe(file, "bond_piola_stress", bonds, "Pa", "bond first Piola-Kirchhoff stress");
+  describe(file, "bond_weight", "directed bonds (in the order of the neighbour lists)", "m^" + D,
+           "omega beta V_j of each bond (0: broken)");
+  for (std::size_t k = 0; k < m.materials.size(); ++k) {
+    std::string slots;
+    for (const auto& v : m.materials[k].model->state_layout())
+      slots += (slots.empty() ? "" : ", ") + v.name + (v.components > 1 ? " (" + std::to_string(v.components) + ")" : "");
+    describe(file, "material_state_" + std::to_string(k),
+             std::string(m.on_bonds() ? "bonds" : "points") + " of material '" + m.materials[k].name + "' x " +
+                 std::to_string(m.materials[k].state_stride) + " slots: " + (slots.empty() ? "none" : slots),
+             "as documented by the material", "state variables of material '" + m.materials[k].name + "'");
+  }
+}
+
 }  // namespace
 
 void write_checkpoint(const Simulation& simulation, const std::string& scene_text, const fs::path& file) {
@@ -130,6 +205,7 @@ void write_checkpoint(const Simulation& simulation, const std::string& scene_tex
                   m.energy.previous_external_force.size());
     write_doubles(h5.get(), "damping_force", m.damping_force.data(), m.damping_force.size());
     for_each_array(m, [&](const std::string& name, double* data, std::size_t n) { write_doubles(h5.get(), name, data, n); });
+    describe_datasets(h5.get(), m);
     check(H5Fflush(h5.get(), H5F_SCOPE_GLOBAL), "flush");
   }
   // For the crash test: die between writing and renaming, as a killed process would.
@@ -147,9 +223,24 @@ CheckpointInfo read_checkpoint_info(const fs::path& file) {
   CheckpointInfo info;
   info.version = read_string(h5.get(), "version", file);
   info.scene = read_string(h5.get(), "scene", file);
-  info.step = static_cast<long>(read_doubles(h5.get(), "step", file).at(0));
-  info.time = read_doubles(h5.get(), "time", file).at(0);
+  // Validated before use: a damaged or edited number must not become a loop bound.
+  const std::vector<double> step = read_doubles(h5.get(), "step", file), time = read_doubles(h5.get(), "time", file);
+  if (step.size() != 1 || !std::isfinite(step[0]) || step[0] < 0 || step[0] > 1e15 || step[0] != std::floor(step[0]))
+    throw InputError(file.string() + ": checkpoint 'step' is not a step number (a whole number >= 0)");
+  if (time.size() != 1 || !std::isfinite(time[0]))
+    throw InputError(file.string() + ": checkpoint 'time' is not a finite number");
+  info.step = static_cast<long>(step[0]);
+  info.time = time[0];
   return info;
+}
+
+std::string checkpoint_outside_run(const CheckpointInfo& info, const Simulation& simulation) {
+  const double end = simulation.end_time;
+  if (info.step <= simulation.total_steps() && info.time >= 0 && info.time <= end + 1e-9 * std::max(1.0, end))
+    return {};
+  return "checkpoint at step " + std::to_string(info.step) + ", t = " + std::to_string(info.time) +
+         " s lies outside this run (" + std::to_string(simulation.total_steps()) + " steps to t = " +
+         std::to_string(end) + " s)";
 }
 
 void restore_checkpoint(Simulation& simulation, const fs::path& file) {

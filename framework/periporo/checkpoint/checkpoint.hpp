@@ -22,6 +22,8 @@ struct CheckpointInfo {
 void write_checkpoint(const Simulation& simulation, const std::string& scene_text,
                       const std::filesystem::path& file);
 CheckpointInfo read_checkpoint_info(const std::filesystem::path& file);
+// Why a checkpoint's step or time does not belong to the run of `simulation` (empty if it does).
+std::string checkpoint_outside_run(const CheckpointInfo& info, const Simulation& simulation);
 // Restores the state into a simulation built from the same scene; throws InputError if the
 // checkpoint does not fit it (point count, materials, state sizes).
 void restore_checkpoint(Simulation& simulation, const std::filesystem::path& file);
