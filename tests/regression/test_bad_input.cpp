@@ -156,6 +156,29 @@ TEST_CASE("finite but absurd numbers: step counts beyond 1e9 and output interval
              Contains("test.xml:10: <checkpoint>") && Contains("shorter than the time step"));
 }
 
+TEST_CASE("two conditions prescribing different motions of one component are refused, naming both") {
+  const auto with = [](const std::string& boundaries, const std::string& events = "") {
+    return testing::block_scene(2, {{"end_time", "0.01"}},
+                                "<regions><region name=\"left\"><box lower=\"-1 -1\" upper=\"0.2 2\"/></region></regions>\n"
+                                "<boundary_conditions>\n" + boundaries + "</boundary_conditions>\n" + events);
+  };
+  const std::string held = "<boundary type=\"prescribed_displacement\" region=\"all\" component=\"x\" value=\"0\"/>\n";
+  const std::string pushed =
+      "<boundary name=\"push\" type=\"prescribed_velocity\" region=\"left\" component=\"x\" value=\"0.1\"/>\n";
+  CHECK_THAT(error_of(with(held + pushed)),
+             Contains("test.xml:13: <boundary>") && Contains("prescribes component x of point 0") &&
+                 Contains("the boundary condition at line 12 prescribes differently"));
+  // The same motion twice (a corner of two fixed sides), a hold by zero velocity, or one
+  // condition removed by an event: no conflict.
+  CHECK(error_of(with(held + held)) == "(no error)");
+  CHECK(error_of(with(held + "<boundary type=\"prescribed_velocity\" region=\"left\" component=\"x\" value=\"0\"/>\n")) ==
+        "(no error)");
+  CHECK(error_of(with(held + pushed, "<events><event time=\"0\" remove_boundary=\"push\"/></events>\n")) == "(no error)");
+  // Different components never conflict.
+  CHECK(error_of(with(held + "<boundary type=\"prescribed_velocity\" region=\"left\" component=\"y\" value=\"0.1\"/>\n")) ==
+        "(no error)");
+}
+
 TEST_CASE("overrides change the scene") {
   testing::Environment env;
   SceneOptions set;

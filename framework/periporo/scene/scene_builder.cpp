@@ -59,6 +59,7 @@ class SceneReader : private ElementReader {
     read_integrator(*sim);
     read_stages(*sim);
     read_events(*sim);
+    check_conflicting_motion(*sim);
     read_outputs(*sim);
     read_checkpoint(*sim);
     check_output_files(*sim);
@@ -357,6 +358,59 @@ class SceneReader : private ElementReader {
       bc->bind(context);
       m.boundaries.push_back(std::move(bc));
       m.boundary_names.push_back(n.attribute("name").value());
+      boundary_nodes_.push_back(n);
+    }
+  }
+
+  // What a prescribed-motion condition prescribes: its attributes less where it acts; a
+  // zero displacement and a zero velocity, without a time function, both hold a point.
+  static std::string prescribed_motion(const pugi::xml_node& n) {
+    std::map<std::string, std::string> a = XmlDocument::attributes(n);
+    for (const char* where : {"region", "name", "component"}) a.erase(where);
+    if (a.size() == 2 && a.count("value") && is_zero(a.at("value"))) return "held";  // type and value
+    std::string text;
+    for (const auto& [k, v] : a) text += k + "=" + v + ";";
+    return text;
+  }
+  static bool is_zero(const std::string& value) {
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    return end != value.c_str() && *end == '\0' && v == 0.0;
+  }
+
+  // Two conditions prescribing different motions of the same component of the same point:
+  // the last one would win, silently. Allowed where an event removes one of them (the
+  // scene then says which holds when); the same motion twice (a fixed corner of two
+  // fixed sides) is not a conflict.
+  void check_conflicting_motion(const Simulation& sim) const {
+    const Model& m = sim.model;
+    std::vector<std::string> removed;
+    for (const auto& e : sim.events) removed.push_back(e.remove_boundary);
+    const Size D = static_cast<Size>(m.dimension);
+    std::vector<int> owner(D * m.point_count(), -1);
+    std::vector<char> held(D * m.point_count());
+    for (std::size_t k = 0; k < m.boundaries.size(); ++k) {
+      const std::string type = boundary_nodes_[k].attribute("type").value();
+      if (type != "prescribed_displacement" && type != "prescribed_velocity") continue;
+      if (std::find(removed.begin(), removed.end(), m.boundary_names[k]) != removed.end()) continue;
+      std::fill(held.begin(), held.end(), 0);
+      m.boundaries[k]->mark_supported(m, held);
+      for (Size dof = 0; dof < held.size(); ++dof) {
+        if (!held[dof]) continue;
+        if (owner[dof] >= 0 && prescribed_motion(boundary_nodes_[static_cast<Size>(owner[dof])]) !=
+                                   prescribed_motion(boundary_nodes_[k])) {
+          const Index i = static_cast<Index>(dof / D);
+          const Vec3 X = m.point_vector(m.reference_position, i);
+          std::ostringstream why;
+          why << "prescribes component " << "xyz"[dof % D] << " of point " << i << " at (" << X[0] << ", " << X[1]
+              << (D == 3 ? ", " + std::to_string(X[2]) : "") << "), which the boundary condition at line "
+              << where(boundary_nodes_[static_cast<Size>(owner[dof])]).line
+              << " prescribes differently; give each component of a point one motion (or remove one with an "
+              << "event)";
+          throw InputError(where(boundary_nodes_[k]), why.str());
+        }
+        owner[dof] = static_cast<int>(k);
+      }
     }
   }
 
@@ -609,7 +663,8 @@ class SceneReader : private ElementReader {
   std::map<std::string, int> material_index_;
   std::vector<ShapePtr> bodies_;
   std::map<std::string, Region> regions_;
-  std::vector<pugi::xml_node> output_nodes_;  // one per sim.outputs entry
+  std::vector<pugi::xml_node> output_nodes_;    // one per sim.outputs entry
+  std::vector<pugi::xml_node> boundary_nodes_;  // one per model.boundaries entry
   pugi::xml_node checkpoint_node_;
 };
 
