@@ -4,6 +4,7 @@ add_executable(periporo
   periporo/list_command.cpp
   periporo/drive_command.cpp
   periporo/progress_line.cpp
+  periporo/output_folder.cpp
 )
 target_include_directories(periporo PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(periporo PRIVATE periporo_core periporo_modules)

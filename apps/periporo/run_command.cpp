@@ -11,9 +11,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 
 #include "apps/periporo/commands.hpp"
+#include "apps/periporo/output_folder.hpp"
 #include "apps/periporo/progress_line.hpp"
 #include "periporo/base/registry.hpp"
 #include "periporo/base/version.hpp"
@@ -66,38 +68,22 @@ std::string describe(const Scene& scene) {
   return text;
 }
 
-// Refuses to mix a new run into an earlier run's folder unless asked to clear it.
-bool prepare_output_directory(const fs::path& dir, bool overwrite, std::string& problem) {
-  std::error_code ec;
-  if (fs::exists(dir, ec)) {
-    if (!fs::is_directory(dir, ec)) {
-      problem = "output path " + dir.string() + " exists and is not a folder";
-      return false;
-    }
-    if (!fs::is_empty(dir, ec)) {
-      if (!overwrite) {
-        problem = "output folder " + dir.string() +
-                  " already holds files (of an earlier run?); choose another with -o, or pass "
-                  "--overwrite to delete its contents first";
-        return false;
-      }
-      // --overwrite deletes only what is recognisably an earlier run's folder, never, say,
-      // a home directory named by mistake.
-      if (!fs::exists(dir / "run_info.txt")) {
-        problem = "output folder " + dir.string() +
-                  " holds files but is not a periporo output folder (no run_info.txt): refusing to "
-                  "delete its contents; choose another folder with -o";
-        return false;
-      }
-      for (const auto& entry : fs::directory_iterator(dir)) fs::remove_all(entry.path());
-    }
-  }
-  fs::create_directories(dir, ec);
-  if (ec) {
-    problem = "cannot create output folder " + dir.string() + ": " + ec.message();
-    return false;
-  }
-  return true;
+// The names (in the output folder) that this run writes.
+std::vector<std::string> files_of(const Simulation& sim) {
+  std::vector<std::string> files = {"run_info.txt", "scene.xml", "stages.csv", sim.checkpoint.file};
+  for (const auto& o : sim.outputs)
+    for (const auto& f : o.output->files()) files.push_back(f);
+  return files;
+}
+
+// A restart continues the files of its own run: the folder must hold that run's scene.
+std::string not_the_runs_folder(const fs::path& dir, const std::string& scene_text) {
+  std::ifstream in(dir / "scene.xml", std::ios::binary);
+  const std::string saved((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!fs::exists(dir / "run_info.txt") || saved != scene_text)
+    return "output folder " + dir.string() + " is not the folder of the checkpoint's run (its run_info.txt and "
+           "scene.xml are missing or differ): restart into the run's own folder";
+  return {};
 }
 
 }  // namespace
@@ -165,7 +151,15 @@ int run_command(const RunOptions& options) {
     return input_error(e.what());
   }
   std::string problem;
-  if (!restarting && !prepare_output_directory(dir, options.overwrite, problem)) return input_error(problem);
+  FolderLock lock;
+  if (restarting) {
+    problem = not_the_runs_folder(dir, scene.text);
+    if (!problem.empty() || !lock.acquire(dir, problem)) return input_error(problem);
+  } else {
+    const std::vector<std::string> files = files_of(*scene.simulation);
+    if (!prepare_output_directory(dir, options.overwrite, files, lock, problem)) return input_error(problem);
+    write_manifest(dir, files);
+  }
 
   std::unique_ptr<tbb::global_control> threads;
   if (options.threads > 0)

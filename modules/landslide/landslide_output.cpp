@@ -77,7 +77,7 @@ class LandslideOutput final : public Output {
   static constexpr const char* kProfilesHeader = "step,time,x,height";
   static constexpr const char* kHorstsHeader = "step,time,x,height,left_flank_deg,right_flank_deg,apex_deg";
   std::vector<std::string> files() const override {
-    return {"landslide.csv", "surface_profiles.csv", "horsts.csv"};
+    return {"landslide.csv", "surface_profiles.csv", "horsts.csv", "landslide_start.csv"};
   }
   void open(const std::filesystem::path& directory) override {
     directory_ = directory;

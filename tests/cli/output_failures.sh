@@ -10,6 +10,9 @@
 #    restores the header and drops the broken row, every row then has the header's fields.
 # 4. SIGHUP stops a run like SIGTERM (exit 129, checkpoint written, restartable); a signal
 #    during a stage says that no checkpoint exists.
+# 5. One run per folder: --overwrite or --restart on a folder that a running run holds is
+#    refused; a restart into a folder that is not its run's is refused; --overwrite removes
+#    the earlier run's files and keeps a file of the user's.
 set -u
 exe=$1 src=$2
 work=$(mktemp -d)
@@ -75,4 +78,26 @@ output=$(PERIPORO_TEST_STOP_AFTER_STEPS=stage:10 "$exe" run "$src/tests/cli/scen
 grep -q "during stage 'settle'.*no checkpoint is written" <<<"$output" || fail "unclear message: $output"
 [ ! -e "$work/E/checkpoint.h5" ] || fail "a checkpoint during a stage"
 echo "signal during a stage: says that no checkpoint exists"
+# 5. The folder lock.
+tutorial=$src/examples/tutorial/compression_block.xml
+"$exe" run "$tutorial" -o "$work/G" --quiet --set integrator.end_time=20 &
+pid=$!
+for _ in $(seq 200); do [ -f "$work/G/.periporo.lock" ] && break; sleep 0.05; done
+output=$("$exe" run "$tutorial" -o "$work/G" --overwrite --set integrator.end_time=0.01 2>&1)
+status=$?
+kill -TERM $pid; wait $pid
+[ "$status" = 2 ] || fail "--overwrite of a folder in use gave exit status $status, expected 2"
+grep -q "is in use by another periporo run (process $pid)" <<<"$output" || fail "unclear message: $output"
+[ -f "$work/G/checkpoint.h5" ] || fail "the running run lost its folder"
+output=$("$exe" run "$tutorial" --set integrator.end_time=20 --restart "$work/G/checkpoint.h5" -o "$work/elsewhere" 2>&1)
+[ $? = 2 ] || fail "a restart into another folder was not refused"
+grep -q "is not the folder of the checkpoint's run" <<<"$output" || fail "unclear message: $output"
+[ ! -e "$work/elsewhere" ] || fail "the refused restart created a folder"
+echo "notes" > "$work/G/my_notes.txt"
+output=$("$exe" run "$tutorial" -o "$work/G" --overwrite --quiet --set integrator.end_time=0.01 2>&1) ||
+  fail "--overwrite of a finished run: $output"
+[ -f "$work/G/my_notes.txt" ] || fail "--overwrite removed a file that no run wrote"
+grep -q "kept 1 file(s) that no run wrote in .*: my_notes.txt" <<<"$output" || fail "no note of the kept file: $output"
+[ ! -e "$work/G/checkpoint.h5" ] || fail "--overwrite left the earlier run's checkpoint"
+echo "folder lock: a running run's folder refused, a foreign folder refused, a user's file kept"
 echo "output failures: ok"

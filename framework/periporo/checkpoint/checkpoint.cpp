@@ -81,6 +81,7 @@ std::vector<double> read_doubles(hid_t file, const std::string& name, const fs::
 // Attributes that say what a dataset holds, for readers other than periporo (h5py).
 void describe(hid_t file, const std::string& name, const std::string& layout, const std::string& units,
               const std::string& meaning) {
+  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0) return;  // (bond datasets only on bonds)
   Handle set(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
   if (!set.ok()) return;
   write_string(set.get(), "layout", layout);
@@ -193,6 +194,7 @@ void describe_datasets(hid_t file, const Model& m) {
 void write_checkpoint(const Simulation& simulation, const std::string& scene_text, const fs::path& file) {
   Model& m = const_cast<Model&>(simulation.model);  // read only; for_each_array serves both ways
   const fs::path tmp = file.string() + ".tmp";
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by us, not printed by HDF5
   {
     Handle h5(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
     if (!h5.ok()) throw RunError("checkpoint: cannot create " + tmp.string());
