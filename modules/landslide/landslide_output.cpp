@@ -6,6 +6,7 @@
 // final retrogression, run-out and horst apex angles, and the wall time of the run.
 // Displacements are counted from the first write (the start of the main run, after any
 // stage), kept in landslide_start.csv for a restart.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -22,10 +23,30 @@
 namespace periporo {
 namespace {
 
+// Ground height of the reference configuration at the two ends of the body.
+struct SurfaceHeights {
+  double left = -1e300, right = -1e300;
+};
+SurfaceHeights end_heights(const Model& m) {
+  double x_min = 1e300, x_max = -1e300;
+  for (Size i = 0; i < m.point_count(); ++i) {
+    x_min = std::min(x_min, m.reference_position[2 * i]);
+    x_max = std::max(x_max, m.reference_position[2 * i]);
+  }
+  SurfaceHeights h;
+  for (Size i = 0; i < m.point_count(); ++i) {
+    const double X = m.reference_position[2 * i], top = m.reference_position[2 * i + 1] + 0.5 * m.spacing;
+    if (X < x_min + 0.5 * m.spacing) h.left = std::max(h.left, top);
+    if (X > x_max - 0.5 * m.spacing) h.right = std::max(h.right, top);
+  }
+  return h;
+}
+
 class LandslideOutput final : public Output {
  public:
   explicit LandslideOutput(const Parameters& p)
-      : profile_times_(p.has("profiles_at") ? p.real_list("profiles_at") : std::vector<double>{}),
+      : where_(p.where()),
+        profile_times_(p.has("profiles_at") ? p.real_list("profiles_at") : std::vector<double>{}),
         toe_(p.has("toe") ? p.real("toe") : 1e300),
         threshold_(p.real("displacement_threshold")),
         prominence_(p.has("horst_prominence") ? p.real("horst_prominence") : 0),
@@ -36,8 +57,9 @@ class LandslideOutput final : public Output {
     ParameterSchema s;
     s.real_list("profiles_at", "s", "Times of the ground-surface profiles (the first sample at or after each).")
         .optional();
-    s.real("toe", "m", "x of the slope's foot when a flat ground lies in front of it: the run-out follows the "
-                       "points with X <= toe (default: the whole soil's front).")
+    s.real("toe", "m", "x of the slope's foot (the slope faces +x, the plateau on the left): with a flat ground "
+                       "in front of the foot, the run-out follows the points with X <= toe, the slid mass, "
+                       "rather than the front of the ground (default: the whole soil's front).")
         .optional();
     s.real("displacement_threshold", "m", "A point displaced more than this belongs to the slide (retrogression: "
                                           "initial crest to the farthest such point).")
@@ -68,7 +90,18 @@ class LandslideOutput final : public Output {
 
   void bind(const SetupContext& context) override {
     const Model& m = context.model();
-    if (m.dimension != 2) throw InputError("the landslide output is for 2D scenes (x horizontal, y up)");
+    if (m.dimension != 2) throw InputError(where_, "the landslide output is for 2D scenes (x horizontal, y up)");
+    // The measures read a slope that faces +x: the plateau (the higher ground) on the left,
+    // the slide retrogressing to -x and running out to +x. A mirrored slope would give
+    // negative retrogressions without a word.
+    const SurfaceHeights ends = end_heights(m);
+    if (ends.right > ends.left + 0.5 * m.spacing) {
+      std::ostringstream why;
+      why << "the slope faces -x (its ground is higher at the right end, " << ends.right << " m, than at the left, "
+          << ends.left << " m); the landslide measures need the slope facing +x, with the plateau on the left: "
+          << "mirror the scene in x";
+      throw InputError(where_, why.str());
+    }
     reference_ = slope_reference(m, toe_);
     if (prominence_ == 0) prominence_ = 2 * m.spacing;
   }
@@ -195,6 +228,7 @@ class LandslideOutput final : public Output {
     }
   }
 
+  SourceLocation where_;
   std::vector<double> profile_times_;
   double toe_;
   double threshold_, prominence_, fraction_, separation_, window_;

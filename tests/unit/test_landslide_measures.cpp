@@ -70,3 +70,18 @@ TEST_CASE("landslide measures: crest, front, retrogression and run-out of a latt
   CHECK(retrogression(m, ref, 0.5) == Approx(ref.crest_x - 8.25).margin(1e-9));
   CHECK(run_out(m, ref) == Approx(1.0));
 }
+
+TEST_CASE("landslide measures: a slope facing -x is refused at the output, one facing +x accepted") {
+  testing::Environment env;
+  const std::string output = "<outputs><output type=\"landslide\"/></outputs>\n";
+  std::string facing_plus = testing::block_scene(2, {{"spacing", "0.5"}, {"upper", "1 1"}}, output);
+  std::string facing_minus = facing_plus;
+  facing_plus.replace(facing_plus.find("<box lower=\"0 0\" upper=\"1 1\"/>"), 30,
+                      "<polygon points=\"0 0  14 0  10 4  0 4\"/>");
+  facing_minus.replace(facing_minus.find("<box lower=\"0 0\" upper=\"1 1\"/>"), 30,
+                       "<polygon points=\"0 0  14 0  14 4  4 4\"/>");  // the mirror image
+  CHECK_NOTHROW(env.build(facing_plus));
+  CHECK_THROWS_WITH(env.build(facing_minus), Catch::Contains("test.xml:10: <output>") &&
+                                                 Catch::Contains("the slope faces -x") &&
+                                                 Catch::Contains("mirror the scene in x"));
+}
