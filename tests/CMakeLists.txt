@@ -45,6 +45,7 @@ periporo_test_suite(unit
   unit/test_landslide_measures.cpp)
 periporo_test_suite(verification
   verification/test_affine_patch.cpp
+  verification/test_point_fields.cpp
   verification/test_bond_associated.cpp
   verification/test_quadratic_patch.cpp
   verification/test_rigid_rotation.cpp
