@@ -12,6 +12,7 @@ struct RunOptions {
   std::string output_directory;  // empty: ./<scene stem>_results
   int threads = 0;               // 0: all cores
   std::vector<std::string> overrides;
+  bool no_plugin_path = false;  // --no-plugin-path
   bool quiet = false;
   bool overwrite = false;
   std::string restart;  // checkpoint file to continue from

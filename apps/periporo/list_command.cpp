@@ -15,6 +15,12 @@ namespace periporo::app {
 
 namespace {
 
+// "neighbor search" -> "neighbor searches", "material" -> "materials".
+std::string plural(const std::string& kind) {
+  const bool sibilant = kind.ends_with("s") || kind.ends_with("sh") || kind.ends_with("ch") || kind.ends_with("x");
+  return kind + (sibilant ? "es" : "s");
+}
+
 std::string cell(std::string text) {
   for (auto& c : text)
     if (c == '|') c = '/';
@@ -46,7 +52,7 @@ void markdown_table(std::ostream& out, const ParameterSchema& schema) {
 
 template <class Base>
 void markdown_family(std::ostream& out, const Factory<Base>& f, const std::string& element) {
-  out << "## " << f.kind() << "s: `<" << element << " type=\"...\">`\n\n";
+  out << "## " << plural(f.kind()) << ": `<" << element << " type=\"...\">`\n\n";
   for (const auto& [name, e] : f.entries()) {
     out << "### `" << name << "`\n\n" << e.summary << " *(" << e.origin << ")*\n\n";
     markdown_table(out, e.schema);
@@ -55,7 +61,7 @@ void markdown_family(std::ostream& out, const Factory<Base>& f, const std::strin
 
 template <class Base>
 void text_family(std::ostream& out, const Factory<Base>& f) {
-  out << f.kind() << "s:\n";
+  out << plural(f.kind()) << ":\n";
   for (const auto& [name, e] : f.entries()) {
     out << "  " << name << "  (" << e.origin << ")\n    " << e.summary << "\n";
     for (const auto& s : e.schema.specs()) {

@@ -10,8 +10,8 @@ namespace {
 
 const char* kUsage =
     "usage: periporo run SCENE [-o DIR] [--threads N] [--set PATH.ATTR=VALUE]... [--quiet] "
-    "[--overwrite] [--restart CHECKPOINT]\n"
-    "       periporo check SCENE [--set PATH.ATTR=VALUE]...\n"
+    "[--overwrite] [--restart CHECKPOINT] [--no-plugin-path]\n"
+    "       periporo check SCENE [--set PATH.ATTR=VALUE]... [--no-plugin-path]\n"
     "       periporo list [--markdown]\n"
     "       periporo drive POINT_FILE [-o CSV] [--set PATH.ATTR=VALUE]... [--overwrite]\n"
     "       periporo --version | --help\n"
@@ -26,6 +26,7 @@ const char* kUsage =
     "  --set P.A=V    override attribute A of the element at path P, e.g.\n"
     "                 --set integrator.end_time=0.5  --set materials/material[soil].density=1800\n"
     "  --quiet        no progress line\n"
+    "  --no-plugin-path  refuse <plugins path=...> (for scenes you did not write: it loads code)\n"
     "  --overwrite    delete the contents of an existing output folder first\n"
     "  --restart F    continue the run of checkpoint F (same scene and version) in its folder\n"
     "\n"
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
         options.threads = static_cast<int>(t);
       } else if (a == "--set") options.overrides.push_back(value("PATH.ATTR=VALUE"));
       else if (a == "--quiet" || a == "-q") options.quiet = true;
+      else if (a == "--no-plugin-path") options.no_plugin_path = true;
       else if (a == "--overwrite") options.overwrite = true;
       else if (a == "--restart") options.restart = value("a checkpoint file");
       else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option " + a);

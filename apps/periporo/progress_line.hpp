@@ -9,6 +9,9 @@
 
 namespace periporo::app {
 
+// A duration in the unit that reads best (s, min, h, days).
+std::string readable_duration(double seconds);
+
 class ProgressLine {
  public:
   explicit ProgressLine(bool enabled);

@@ -37,6 +37,7 @@ int input_error(const std::string& message) {
 Scene build(const RunOptions& options, Registry& registry, PluginLoader& plugins) {
   SceneOptions scene_options;
   scene_options.overrides = options.overrides;
+  scene_options.no_plugin_path = options.no_plugin_path;
   return build_scene_from_file(options.scene, registry, plugins, scene_options);
 }
 
@@ -117,7 +118,9 @@ bool restore(const RunOptions& options, Scene& scene, std::string& problem) {
     int line = 0;
     while (std::getline(a, la) && std::getline(b, lb) && la == lb) ++line;
     problem = options.restart + " belongs to a different scene (after --set overrides): line " +
-              std::to_string(line + 1) + " of the scene as run was\n  " + la + "\nand is now\n  " + lb;
+              std::to_string(line + 1) + " of the scene as run was\n  " + la + "\nand is now\n  " + lb +
+              "\n(a restart continues the same run: the scene, end_time included, cannot change; to run longer, "
+              "start a new run)";
     return false;
   }
   problem = checkpoint_outside_run(info, *scene.simulation);

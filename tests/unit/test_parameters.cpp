@@ -62,3 +62,20 @@ TEST_CASE("closest_name suggests only near misses") {
   CHECK(closest_name("conicl", {"constant", "conical", "gaussian"}) == "conical");
   CHECK(closest_name("xyz", {"constant", "conical", "gaussian"}).empty());
 }
+
+TEST_CASE("a component's own parameter replaces the interface's of the same name") {
+  ParameterSchema common;
+  common.string("region", "required by the interface");
+  ParameterSchema own;
+  own.string("region", "the component's, with a default").default_value("all");
+  own.real("radius", "m", "r").positive().optional();
+  common.merge(own);
+  const Parameters p = validate_parameters(common, {}, here, 2);  // no region given
+  CHECK(p.string("region") == "all");
+  CHECK(common.find("region")->doc() == "the component's, with a default");
+}
+
+TEST_CASE("a non-finite number is named without a unit glued to the sentence") {
+  CHECK(error_of({{"bulk_modulus", "inf"}}).find("is not a finite number") != std::string::npos);
+  CHECK(error_of({{"bulk_modulus", "inf"}}).find("finite number Pa") == std::string::npos);
+}

@@ -119,8 +119,14 @@ ParameterSpec& ParameterSchema::real_or_auto(const std::string& name, const std:
                                              const std::string& doc) {
   return add({name, ParameterType::real_or_auto, unit, doc});
 }
+// A parameter of `other` with the name of one already here replaces it (a component's own
+// `region`, say, with its default, over the interface's required one).
 void ParameterSchema::merge(const ParameterSchema& other) {
-  for (const auto& s : other.specs_) specs_.push_back(s);
+  for (const auto& s : other.specs_) {
+    auto same = std::find_if(specs_.begin(), specs_.end(), [&](const ParameterSpec& t) { return t.name() == s.name(); });
+    if (same != specs_.end()) *same = s;
+    else specs_.push_back(s);
+  }
 }
 const ParameterSpec* ParameterSchema::find(const std::string& name) const {
   for (const auto& s : specs_)
@@ -225,8 +231,9 @@ class Validator {
   }
   double checked(double v) const {
     const std::string problem = spec_.check_range(v);
-    if (!problem.empty())
-      fail("= " + number_text(v) + " " + problem + (spec_.unit().empty() ? "" : " " + spec_.unit()));
+    const std::string unit = spec_.unit().empty() ? "" : " " + spec_.unit();
+    if (!std::isfinite(v)) fail("= " + number_text(v) + " " + problem);  // (no unit after "number")
+    if (!problem.empty()) fail("= " + number_text(v) + " " + problem + unit);
     return v;
   }
   double to_real(const std::string& text) const {

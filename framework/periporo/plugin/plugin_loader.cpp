@@ -52,7 +52,11 @@ std::vector<fs::path> PluginLoader::default_search_path() {
   const fs::path exe_dir = executable_directory();
   if (!exe_dir.empty()) dirs.push_back(exe_dir.parent_path() / PERIPORO_INSTALL_PLUGIN_DIR);
   if (std::string(PERIPORO_BUILD_PLUGIN_DIR).size() > 0) dirs.emplace_back(PERIPORO_BUILD_PLUGIN_DIR);
-  return dirs;
+  // Once each (run from the build tree, the installation folder is the build folder).
+  std::vector<fs::path> unique;
+  for (const auto& d : dirs)
+    if (std::find(unique.begin(), unique.end(), d.lexically_normal()) == unique.end()) unique.push_back(d.lexically_normal());
+  return unique;
 }
 
 std::string PluginLoader::file_name(const std::string& plugin_name) {

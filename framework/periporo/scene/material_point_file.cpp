@@ -11,7 +11,9 @@ ParameterSchema loading_schema() {
            "triaxial: drained axisymmetric compression; biaxial: plane-strain compression; "
            "deformation_gradient: F interpolated linearly from 1 to the given F.");
   s.real("confining_stress", "Pa", "Confining pressure (compression positive) of triaxial and "
-                                   "biaxial paths, reached by isotropic consolidation first.")
+                                   "biaxial paths, reached by isotropic consolidation first. It is held "
+                                   "as a Kirchhoff stress tau = J sigma on the lateral faces: the Cauchy "
+                                   "confinement is tau / J (within the volume change, a few per cent).")
       .non_negative()
       .default_value("0");
   s.real("axial_strain", "", "Final axial logarithmic strain along x (compression negative).")

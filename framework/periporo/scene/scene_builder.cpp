@@ -91,7 +91,13 @@ class SceneReader : private ElementReader {
     title_ = p.has("title") ? p.string("title") : "";
   }
 
-  void read_plugins() { load_plugins(doc_.root().child("plugins"), plugins_, registry_, base_); }
+  void read_plugins() {
+    const auto section = doc_.root().child("plugins");
+    if (options_.no_plugin_path && section.attribute("path"))
+      throw InputError(where(section), "attribute 'path' is refused with --no-plugin-path (it would load code from "
+                                       "folders the scene names)");
+    load_plugins(section, plugins_, registry_, base_);
+  }
 
   void read_discretization(Model& m) {
     const auto n = required_child("discretization");

@@ -22,6 +22,9 @@ struct SceneOptions {
   // input error (a typo in the spacing should not exhaust the machine's memory).
   double max_points = 5e7;
   double max_bonds = 5e9;
+  // An untrusted scene: <plugins path=...> (which loads code from folders the scene names)
+  // is refused; plugins come only from PERIPORO_PLUGIN_PATH and the installation.
+  bool no_plugin_path = false;
 };
 
 struct Scene {
