@@ -20,6 +20,7 @@
 #include "periporo/base/registry.hpp"
 #include "periporo/base/version.hpp"
 #include "periporo/checkpoint/checkpoint.hpp"
+#include "periporo/mechanics/stable_time_step.hpp"
 #include "periporo/plugin/plugin_loader.hpp"
 #include "periporo/scene/scene_builder.hpp"
 
@@ -55,6 +56,16 @@ std::string describe(const Scene& scene) {
                 m.spacing, m.horizon, s.time_step, s.time_step_origin.c_str(), s.total_steps(),
                 s.end_time);
   text += line;
+  // A fixed step above the estimate: allowed (the estimate is conservative), but the
+  // measured limit is only 2.0-2.3 times it (docs/verification.md).
+  const double estimate = stable_time_step(m);
+  if (s.time_step > estimate) {
+    std::snprintf(line, sizeof line,
+                  "warning    the time step is %.3g x the stable estimate %g s; runs go unstable from about 2 x "
+                  "(measured 2.0-2.3 x, docs/verification.md)\n",
+                  s.time_step / estimate, estimate);
+    text += line;
+  }
   for (const auto& stage : s.stages) {
     std::snprintf(line, sizeof line, "stage      %s: %g s before t = 0, time step %g s [%s]%s\n", stage.name.c_str(),
                   stage.duration, stage.time_step, stage.time_step_origin.c_str(),

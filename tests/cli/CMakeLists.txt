@@ -19,6 +19,7 @@ periporo_cli_test("a parameter override with a typo is refused" 2 "parameter .dx
 periporo_cli_test("bad attribute writes nothing" 2 "bad_attribute.xml:16: <material>: unknown attribute 'bulk_modulos'" -- run ${data}/bad_attribute.xml -o @OUT@)
 periporo_cli_test("unknown type lists names" 2 "unknown boundary condition type 'prescribed_velocty' \\(did you mean 'prescribed_velocity'\\?\\).*known: body_force, frictional_plane, prescribed_displacement, prescribed_velocity, pressure, short_range_contact, traction" -- run ${data}/unknown_type.xml -o @OUT@)
 periporo_cli_test("--no-plugin-path refuses a scene's plugin folder" 2 "plugin_path.xml:4: <plugins>: attribute 'path' is refused with --no-plugin-path" -- check ${data}/plugin_path.xml --no-plugin-path)
+periporo_cli_test("check warns of a fixed time step far above the estimate" 0 "warning +the time step is 11.9 x the stable estimate" -- check ${PROJECT_SOURCE_DIR}/examples/tutorial/compression_block.xml --set integrator.time_step=0.01)
 periporo_cli_test("missing plugin" 2 "plugin 'elastc' not found" -- check ${data}/missing_plugin.xml)
 periporo_cli_test("missing scene file" 2 "cannot open the scene file" -- check ${data}/does_not_exist.xml)
 periporo_cli_test("bad thread count" 2 "--threads needs a positive integer" -- run ${data}/bad_attribute.xml --threads 0)
