@@ -1,5 +1,6 @@
 // CSV histories: the loading curve of a region (mean displacement and the support
 // reaction on it) and the energy balance of the whole body.
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
 
@@ -63,6 +64,60 @@ class RegionHistory final : public Output {
   CsvFile csv_;
 };
 
+// The force a kinematic boundary condition (a frictional plane) exerts on the body, by
+// its name: what a region_history's reaction cannot show (the plane holds points that no
+// condition prescribes).
+class BoundaryHistory final : public Output {
+ public:
+  explicit BoundaryHistory(const Parameters& p)
+      : name_(p.string("boundary")),
+        file_(p.has("file") ? p.string("file") : name_ + "_force.csv"),
+        where_(p.where()) {}
+  static ParameterSchema schema() {
+    ParameterSchema s;
+    s.string("boundary", "The name (attribute name) of the boundary conditions whose force is written; several "
+                         "with one name are summed.");
+    s.string("file", "CSV file name (default: BOUNDARY_force.csv).").optional();
+    return s;
+  }
+  static const char* summary() {
+    return "CSV of the force a rigid frictional plane exerts on the body (per unit thickness in 2D) over the last "
+           "step, against time: the support and friction forces.";
+  }
+  void bind(const SetupContext& context) override {
+    const Model& m = context.model();
+    dimension_ = m.dimension;
+    if (std::find(m.boundary_names.begin(), m.boundary_names.end(), name_) == m.boundary_names.end())
+      throw InputError(where_, "no boundary condition is named '" + name_ + "' (give the plane a name= attribute)");
+  }
+  std::vector<std::string> files() const override { return {file_}; }
+  std::string header() const {
+    const char* axes = "xyz";
+    std::string header = "step,time";
+    for (int d = 0; d < dimension_; ++d) header += std::string(",force_") + axes[d];
+    return header;
+  }
+  void open(const std::filesystem::path& directory) override { csv_.open(directory / file_, header()); }
+  void resume(const std::filesystem::path& directory, const Model& m) override {
+    csv_.resume(directory / file_, m.step, header());
+  }
+  void write(const Model& m) override {
+    Vec3 force = Vec3::Zero();  // zero once an event has removed the conditions
+    for (Size k = 0; k < m.boundaries.size(); ++k)
+      if (m.boundary_names[k] == name_) force += m.boundaries[k]->support_force();
+    auto& row = csv_.row();
+    row << m.step << "," << m.time;
+    for (int d = 0; d < dimension_; ++d) row << "," << force[d];
+    csv_.end_row();
+  }
+
+ private:
+  std::string name_, file_;
+  SourceLocation where_;
+  int dimension_ = 2;
+  CsvFile csv_;
+};
+
 class EnergyHistory final : public Output {
  public:
   explicit EnergyHistory(const Parameters& p) : file_(p.string("file")) {}
@@ -101,6 +156,7 @@ class EnergyHistory final : public Output {
 const BuiltinRegistration registration([](Registry& r) {
   r.output.add<RegionHistory>("region_history");
   r.output.add<EnergyHistory>("energy_history");
+  r.output.add<BoundaryHistory>("boundary_history");
 });
 
 }  // namespace

@@ -179,6 +179,11 @@ TEST_CASE("two conditions prescribing different motions of one component are ref
         "(no error)");
 }
 
+TEST_CASE("a boundary_history naming no boundary condition is refused") {
+  CHECK_THAT(error_of(testing::block_scene(2, {}, "<outputs><output type=\"boundary_history\" boundary=\"base\"/></outputs>\n")),
+             Contains("test.xml:10: <output>") && Contains("no boundary condition is named 'base'"));
+}
+
 TEST_CASE("overrides change the scene") {
   testing::Environment env;
   SceneOptions set;

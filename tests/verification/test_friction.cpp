@@ -23,6 +23,8 @@ struct Sliding {
   double travel = 0;        // |mean u_x| at t2 (m)
   double late_travel = 0;   // |change of mean u_x| from t1 to t2 (m)
   double lift = 0;          // largest gap of the bottom row at t2 (m)
+  Vec3 plane_force = Vec3::Zero();  // the plane's reported force, averaged over t1..t2 (N/m)
+  double weight = 0;                // M g (N/m)
 };
 
 Sliding slide(double theta_deg, double mu) {
@@ -33,7 +35,7 @@ Sliding slide(double theta_deg, double mu) {
       "<boundary_conditions>\n"
       "  <boundary type=\"body_force\" region=\"all\" acceleration=\"" + std::to_string(g * std::sin(theta)) + " " +
       std::to_string(-g * std::cos(theta)) + "\" time_function=\"smooth_ramp\" ramp_time=\"0.02\"/>\n"
-      "  <boundary type=\"frictional_plane\" region=\"bottom\" point=\"0 0\" normal=\"0 1\" friction=\"" +
+      "  <boundary name=\"base\" type=\"frictional_plane\" region=\"bottom\" point=\"0 0\" normal=\"0 1\" friction=\"" +
       std::to_string(mu) + "\"/>\n</boundary_conditions>\n";
   Scene scene = env.build(testing::block_scene(
       2, {{"upper", "2 0.5"}, {"bulk", "1e8"}, {"shear", "6e7"}, {"stabilization", "0.5"}}, extra));
@@ -52,14 +54,21 @@ Sliding slide(double theta_deg, double mu) {
     return s / static_cast<double>(m.point_count());
   };
   double v1 = 0, u1 = 0;
+  Sliding s;
+  long samples = 0;
   while (m.time < t2 - 1e-12) {
     sim.integrator->step(m, sim.time_step);
     if (v1 == 0 && m.time >= t1) {
       v1 = mean_vx();
       u1 = mean_ux();
     }
+    if (v1 != 0) {
+      s.plane_force += m.boundaries.back()->support_force();
+      ++samples;
+    }
   }
-  Sliding s;
+  s.plane_force /= static_cast<double>(samples);
+  for (Size i = 0; i < m.point_count(); ++i) s.weight += m.density[i] * m.volume[i] * g;
   s.acceleration = (mean_vx() - v1) / (m.time - t1);
   s.mean_speed = std::abs(mean_vx());
   s.travel = std::abs(mean_ux());
@@ -80,6 +89,12 @@ TEST_CASE("a block on a frictional plane slides with g (sin theta - mu cos theta
     INFO("theta " << theta << " deg: a = " << s.acceleration << " m/s^2, analytic " << expected);
     CHECK(std::abs(s.acceleration - expected) / expected < 0.01);  // measured 0.15-0.33 %
     CHECK(s.lift < 1e-3);  // stays on the plane
+    // The plane's reported force: the normal one carries M g cos theta, the tangential one
+    // is Coulomb's -mu N while sliding (momentum balance of the block, independent of the
+    // plane's own bookkeeping); averaged over t1..t2 against the elastic ringing.
+    INFO("plane force " << s.plane_force.transpose() << " N/m; weight " << s.weight << " N/m");
+    CHECK(s.plane_force.y() == Approx(s.weight * std::cos(t)).epsilon(0.02));
+    CHECK(s.plane_force.x() == Approx(-mu * s.weight * std::cos(t)).epsilon(0.02));
   }
 }
 
@@ -93,6 +108,11 @@ TEST_CASE("a block on a frictional plane sticks below atan(mu)") {
   // Sliding at even 0.01 m/s^2 would travel 2e-4 m between t1 and t2.
   CHECK(s.travel < 2e-5);        // measured 2.1e-6 m
   CHECK(s.late_travel < 1e-6);   // measured 5e-8 m
+  // Sticking: the plane holds the whole weight, the tangential force is M g sin theta.
+  const double t = 12.0 * M_PI / 180;
+  INFO("plane force " << s.plane_force.transpose() << " N/m; weight " << s.weight << " N/m");
+  CHECK(s.plane_force.y() == Approx(s.weight * std::cos(t)).epsilon(0.02));
+  CHECK(s.plane_force.x() == Approx(-s.weight * std::sin(t)).epsilon(0.02));
 }
 
 TEST_CASE("a frictionless plane lets the block accelerate at g sin theta") {

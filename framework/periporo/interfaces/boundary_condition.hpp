@@ -36,6 +36,11 @@ class BoundaryCondition {
   // support force that the model does not store. For the equilibrium check of stages.
   virtual void mark_supported(const Model& /*model*/, std::vector<char>& /*supported*/) const {}
 
+  // The force (N; per unit thickness in 2D) that a condition acting kinematically (a rigid
+  // plane) exerted on the body over the last step, for the boundary_history output. The
+  // support of prescribed components is the region_history's reaction instead.
+  virtual Vec3 support_force() const { return Vec3::Zero(); }
+
   virtual bool prescribes_motion() const { return false; }
   virtual bool applies_force() const { return false; }
 };
