@@ -431,3 +431,67 @@ TEST_CASE("bond-associated: re-referencing a yielded block keeps every bond's st
   CHECK(F_error == 0);
   CHECK(tau_error < 1e-9 * size);
 }
+
+TEST_CASE("bond-associated: a bond turned inside out stops the run, naming the bond, while every point F is fine") {
+  // Point j shifted by 2 dx along x: its own F stays 1 (a uniform shift of its family), its
+  // neighbours' F change by one bond's share, but its bond to the nearest neighbour at
+  // xi = (-dx, 0) gets F_b = Fbar + (2 dx e_x) (x) xi / dx^2, det F_b ~ 1 - 2 < 0.
+  for (const char* formulation : {kBond, kBondPoints}) {
+    testing::Environment env;
+    Scene scene = env.build(testing::block_scene(2, {{"correspondence", formulation}, {"upper", "1 1"}}));
+    Model& m = scene.simulation->model;
+    Index j = 0;
+    double best = 1e300;
+    for (Size i = 0; i < m.point_count(); ++i) {  // the point nearest the centre
+      const double d = std::hypot(m.reference_position[2 * i] - 0.5, m.reference_position[2 * i + 1] - 0.5);
+      if (d < best) best = d, j = static_cast<Index>(i);
+    }
+    m.displacement[2 * static_cast<Size>(j)] = 2 * m.spacing;
+    m.update_positions();
+    INFO(formulation);
+    try {
+      m.compute_internal_force(1e-3);
+      FAIL("no error for an inverted bond");
+    } catch (const RunError& e) {
+      CHECK_THAT(e.what(), Catch::Contains("the bond between points") && Catch::Contains("J = det F_b = -") &&
+                               Catch::Contains("must be positive and finite"));
+    }
+    for (Size i = 0; i < m.point_count(); ++i) CHECK(m.deformation_gradient[i].determinant() > 0.5);
+  }
+}
+
+TEST_CASE("bond-associated: an initial stress on part of the body stresses the bonds with both ends in it") {
+  // Level ground at 1.0 over the region y < 0.4 only: a bond gets the field at its
+  // midpoint when both its ends lie in the region (theory 6.4), none otherwise.
+  const std::string xml = testing::block_scene(
+      2, {{"correspondence", kBond}, {"plugin", "drucker_prager"}, {"material", "drucker_prager"},
+          {"bulk", "3.8e6"}, {"shear", "2.2e6"}, {"material_extra", kYieldingSoil}, {"upper", "1 0.8"}},
+      "<regions><region name=\"lower\"><box lower=\"-1 -1\" upper=\"2 0.4\"/></region></regions>\n"
+      "<initial_stress type=\"geostatic\" region=\"lower\" surface=\"1.0\" K0=\"0.6\"/>\n");
+  testing::Environment env;
+  Scene scene = env.build(xml);
+  Model& m = scene.simulation->model;
+  m.compute_internal_force(0.0);
+  const auto& b = m.bond_integration;
+  double worst = 0;
+  Size inside = 0, crossing = 0;
+  for (Size q = 0; q < b.size(); ++q) {
+    const Size p = b.pair[q];
+    const Vec3 Xi = m.point_vector(m.reference_position, b.first[p]);
+    const Vec3 Xj = m.point_vector(m.reference_position, b.second[p]);
+    const bool both = Xi.y() < 0.4 && Xj.y() < 0.4;
+    const double depth = 1.0 - 0.5 * (Xi.y() + Xj.y());
+    Mat3 expected = Mat3::Zero();
+    if (both) {
+      expected = Mat3::Identity() * (-0.6 * 1000 * 9.81 * depth);
+      expected(1, 1) = -1000 * 9.81 * depth;
+    }
+    (both ? inside : crossing) += 1;
+    const Mat3 tau = b.piola_stress[q] * b.deformation_gradient[q].transpose();
+    worst = std::max(worst, (tau - expected).norm());
+  }
+  INFO(inside << " bonds inside the region, " << crossing << " not; worst |tau - expected| " << worst << " Pa");
+  REQUIRE(inside > 0);
+  REQUIRE(crossing > 0);
+  CHECK(worst < 1e-9 * 1000 * 9.81);
+}
