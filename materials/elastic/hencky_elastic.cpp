@@ -1,5 +1,9 @@
 // Finite-strain Hencky elasticity: tau = K ln J 1 + 2 mu dev(ln V), P = tau F^-T.
 // Exactly objective (tau depends on b = F F^T only), so rigid rotations give zero stress.
+// An initial (in-situ) stress is held as the left Cauchy-Green tensor b_0 of the elastic
+// strain that produces it (docs/theory.md 6.4), and b = F b_0 F^T; the current b is kept
+// too, so that re-referencing (F = 1 from then on) keeps the stress: b_0 <- b.
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include "materials/elastic/elastic_materials.hpp"
@@ -9,20 +13,71 @@
 namespace periporo::elastic {
 
 namespace {
+
+// State: b_0 then b, each as xx yy zz xy yz xz.
+constexpr Size kInitial = 0, kCurrent = 6;
+
+Mat3 load(const double* s) {
+  Mat3 b;
+  b << s[0], s[3], s[5], s[3], s[1], s[4], s[5], s[4], s[2];
+  return b;
+}
+
+void store(const Mat3& b, double* s) {
+  s[0] = b(0, 0);
+  s[1] = b(1, 1);
+  s[2] = b(2, 2);
+  s[3] = 0.5 * (b(0, 1) + b(1, 0));
+  s[4] = 0.5 * (b(1, 2) + b(2, 1));
+  s[5] = 0.5 * (b(0, 2) + b(2, 0));
+}
+
 PERIPORO_MULTIVERSION void hencky_stress(const StressUpdate& batch, const ElasticModuli& moduli) {
   for (Size k = 0; k < batch.count; ++k) {
     const Index i = batch.points[k];
+    double* s = batch.state + k * batch.state_stride;
     const Mat3& F = batch.F_new[i];
-    const hencky::Principal pr = hencky::decompose(F * F.transpose());
+    const Mat3 b = F * load(s + kInitial) * F.transpose();
+    store(b, s + kCurrent);
+    const hencky::Principal pr = hencky::decompose(b);
     const Mat3 tau = hencky::assemble(hencky::principal_kirchhoff(pr.log_strain, moduli), pr.axes);
     batch.P[i] = tau * F.inverse().transpose();
   }
 }
+
 }  // namespace
 
 const char* HenckyElastic::summary() {
   return "Finite-strain isotropic Hencky elasticity (the elastic part of the plasticity "
-         "models); objective under large rotations.";
+         "models); objective under large rotations; takes an initial stress.";
+}
+
+std::vector<StateVariable> HenckyElastic::state_layout() const {
+  return {{"initial_left_cauchy_green", 6, "b_0 of the initial stress (xx yy zz xy yz xz; identity if none)"},
+          {"left_cauchy_green", 6, "b = F b_0 F^T of the last update"}};
+}
+
+void HenckyElastic::initialize_state(double* state, Size count) const {
+  for (Size k = 0; k < count; ++k)
+    for (Size part : {kInitial, kCurrent}) store(Mat3::Identity(), state + k * 12 + part);
+}
+
+// The elastic log strains of tau_0: eps_A = p0/(3K) + (tau_A - p0)/(2 mu) (the Hencky
+// inverse, docs/theory.md 6.4), b_0 = sum exp(2 eps_A) e_A (x) e_A.
+std::string HenckyElastic::set_initial_stress(double* state, const Mat3& kirchhoff) const {
+  Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (kirchhoff + kirchhoff.transpose()));
+  const Vec3 tau = eig.eigenvalues();
+  const double p0 = tau.mean();
+  const Vec3 eps = Vec3::Constant(p0 / (3 * moduli_.bulk)) + (tau - Vec3::Constant(p0)) / (2 * moduli_.shear);
+  const Mat3 b0 = hencky::assemble((2.0 * eps).array().exp().matrix(), eig.eigenvectors());
+  store(b0, state + kInitial);
+  store(b0, state + kCurrent);
+  return {};
+}
+
+void HenckyElastic::re_reference_state(double* state, Size count) const {
+  for (Size k = 0; k < count; ++k)
+    for (Size c = 0; c < 6; ++c) state[k * 12 + kInitial + c] = state[k * 12 + kCurrent + c];
 }
 
 void HenckyElastic::update_stress(const StressUpdate& batch) const { hencky_stress(batch, moduli_); }
@@ -30,7 +85,8 @@ void HenckyElastic::update_stress(const StressUpdate& batch) const { hencky_stre
 bool HenckyElastic::stored_energy(const StressUpdate& batch, double* energy) const {
   for (Size k = 0; k < batch.count; ++k) {
     const Mat3& F = batch.F_new[batch.points[k]];
-    energy[k] = hencky::energy(hencky::decompose(F * F.transpose()).log_strain, moduli_);
+    const Mat3 b = F * load(batch.state + k * batch.state_stride + kInitial) * F.transpose();
+    energy[k] = hencky::energy(hencky::decompose(b).log_strain, moduli_);
   }
   return true;
 }

@@ -244,9 +244,18 @@ TEST_CASE("a lattice beyond the size limits is refused before it is built") {
 
 TEST_CASE("initial stress: unsupported material, stress outside the cone, bad surface") {
   const std::string geostatic = "<initial_stress type=\"geostatic\" surface=\"1\" K0=\"0.5\"/>\n";
-  CHECK_THAT(error_of(testing::block_scene(2, {}, geostatic)),
+  CHECK_THAT(error_of(testing::block_scene(2, {{"material", "linear_elastic"}}, geostatic)),
              Contains("test.xml:10: <initial_stress>") && Contains("material 'm' at point") &&
                  Contains("does not support an initial stress"));
+  // Each type's attributes, and only those.
+  CHECK_THAT(error_of(testing::block_scene(2, {}, "<initial_stress type=\"uniform\" stress=\"1 2 3\"/>\n")),
+             Contains("test.xml:10: <initial_stress>") && Contains("attribute 'stress': needs 4 components (xx yy zz xy), not 3"));
+  CHECK_THAT(error_of(testing::block_scene(2, {}, "<initial_stress type=\"uniform\"/>\n")),
+             Contains("attribute 'stress': is required with type=\"uniform\""));
+  CHECK_THAT(error_of(testing::block_scene(2, {}, "<initial_stress type=\"uniform\" stress=\"1 2 3 4\" K0=\"0.5\"/>\n")),
+             Contains("attribute 'K0': belongs to type=\"geostatic\", not \"uniform\""));
+  CHECK_THAT(error_of(testing::block_scene(2, {}, "<initial_stress type=\"geostatic\" surface=\"1\"/>\n")),
+             Contains("attribute 'K0': is required with type=\"geostatic\""));
   const std::map<std::string, std::string> dp = {
       {"plugin", "drucker_prager"}, {"material", "drucker_prager"},
       {"material_extra", "cohesion=\"1\" friction_angle=\"30\" dilation_angle=\"0\" matching=\"outer_cone\""}};

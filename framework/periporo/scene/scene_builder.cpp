@@ -425,6 +425,33 @@ class SceneReader : private ElementReader {
     if (!n) return;
     expect_children(n, {});
     const Parameters p = params(n, scene_schema::initial_stress());
+    const auto only_for = [&](const char* attribute, const std::string& type) {
+      if (p.has(attribute) && p.string("type") != type)
+        p.fail(attribute, "belongs to type=\"" + type + "\", not \"" + p.string("type") + "\"");
+      if (!p.has(attribute) && p.string("type") == type) p.fail(attribute, "is required with type=\"" + type + "\"");
+    };
+    only_for("stress", "uniform");
+    only_for("surface", "geostatic");
+    only_for("K0", "geostatic");
+    const SetupContext context(m, regions_);
+    if (p.string("type") == "uniform") {
+      const auto& v = p.real_list("stress");
+      const std::size_t wanted = dimension_ == 2 ? 4 : 6;
+      if (v.size() != wanted)
+        p.fail("stress", "needs " + std::to_string(wanted) + " components (" +
+                             (dimension_ == 2 ? "xx yy zz xy" : "xx yy zz xy yz xz") + "), not " + std::to_string(v.size()));
+      Mat3 sigma = Vec3(v[0], v[1], v[2]).asDiagonal();
+      sigma(0, 1) = sigma(1, 0) = v[3];
+      if (dimension_ == 3) {
+        sigma(1, 2) = sigma(2, 1) = v[4];
+        sigma(0, 2) = sigma(2, 0) = v[5];
+      }
+      // In the in-situ reference J = 1: the Kirchhoff stress is the Cauchy stress.
+      const std::string complaint = apply_initial_stress(m, context.region(p).points,
+                                                         [&](const Vec3&, double) { return sigma; });
+      if (!complaint.empty()) throw InputError(p.where(), complaint);
+      return;
+    }
     GeostaticStress field;
     field.k0 = p.real("K0");
     field.gravity = p.real("gravity");
@@ -441,8 +468,9 @@ class SceneReader : private ElementReader {
         field.surface.emplace_back(surface[k], surface[k + 1]);
       }
     }
-    const SetupContext context(m, regions_);
-    const std::string complaint = apply_initial_stress(m, context.region(p).points, field);
+    const std::string complaint =
+        apply_initial_stress(m, context.region(p).points,
+                             [&](const Vec3& X, double density) { return field.kirchhoff(X, density, dimension_); });
     if (!complaint.empty()) throw InputError(p.where(), complaint);
   }
 

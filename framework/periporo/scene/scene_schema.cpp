@@ -122,13 +122,18 @@ ParameterSchema checkpoint() {
 
 ParameterSchema initial_stress() {
   ParameterSchema s;
-  s.choice("type", {"geostatic"}, "geostatic: sigma_v = -rho g depth below the ground surface, "
-                                  "sigma_h = K0 sigma_v (docs/theory.md 6.4).");
+  s.choice("type", {"geostatic", "uniform"},
+           "geostatic: sigma_v = -rho g depth below the ground surface, sigma_h = K0 sigma_v "
+           "(docs/theory.md 6.4); uniform: the same stress everywhere (attribute stress).");
   s.string("region", "Region whose points start stressed ('all' for every point).").default_value("all");
-  s.real_list("surface", "m", "Ground surface: one height (level ground), or 'x1 H1; x2 H2; ...' "
+  s.real_list("surface", "m", "geostatic: ground surface, one height (level ground), or 'x1 H1; x2 H2; ...' "
                               "pairs with increasing x (piecewise linear, constant beyond the ends). "
-                              "The vertical axis is y in 2D, z in 3D.");
-  s.real("K0", "", "Coefficient of earth pressure at rest, sigma_h / sigma_v.").positive();
+                              "The vertical axis is y in 2D, z in 3D.")
+      .optional();
+  s.real("K0", "", "geostatic: coefficient of earth pressure at rest, sigma_h / sigma_v.").positive().optional();
+  s.real_list("stress", "Pa", "uniform: the Cauchy stress, tension positive, as 'xx yy zz xy' in 2D (zz the "
+                              "out-of-plane stress of plane strain) or 'xx yy zz xy yz xz' in 3D.")
+      .optional();
   s.real("gravity", "m/s^2", "g used for the overburden (match the body force).").positive().default_value("9.81");
   s.real("water_density", "kg/m^3", "Pore water with its table at the ground surface (undrained total-stress "
                                     "analysis): K0 acts on effective stresses, sigma_h = K0 (sigma_v + u) - u, "

@@ -42,7 +42,7 @@ bool selected(const Model& m, Size k, Size q, const std::vector<char>& wanted) {
 
 }  // namespace
 
-std::string apply_initial_stress(Model& m, const std::vector<Index>& points, const GeostaticStress& field) {
+std::string apply_initial_stress(Model& m, const std::vector<Index>& points, const InitialStressField& field) {
   std::vector<char> wanted(m.point_count(), 0);
   for (const Index i : points) wanted[i] = 1;
   for (Size k = 0; k < m.materials.size(); ++k) {
@@ -51,7 +51,7 @@ std::string apply_initial_stress(Model& m, const std::vector<Index>& points, con
       if (!selected(m, k, q, wanted)) continue;
       const Vec3 X = m.integration_point_position(k, q);
       const std::string complaint = binding.model->set_initial_stress(
-          binding.state.data() + q * binding.state_stride, field.kirchhoff(X, binding.density, m.dimension));
+          binding.state.data() + q * binding.state_stride, field(X, binding.density));
       if (!complaint.empty()) {
         std::ostringstream s;
         s << "material '" << binding.name << "' at ";

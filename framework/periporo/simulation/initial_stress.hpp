@@ -3,6 +3,7 @@
 // the multiplicative models, b^e_0 from the principal elastic log strains of tau_0).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,8 @@ struct GeostaticStress {
 // point itself, or on bonds at the bond's midpoint, for every bond whose ends of that
 // material are all listed. Returns an empty string, or the first complaint of a material
 // (not supported, not admissible) naming the place.
-std::string apply_initial_stress(Model& m, const std::vector<Index>& points, const GeostaticStress& field);
+// `field` gives tau_0 at a reference position for a material of a density.
+using InitialStressField = std::function<Mat3(const Vec3& X, double density)>;
+std::string apply_initial_stress(Model& m, const std::vector<Index>& points, const InitialStressField& field);
 
 }  // namespace periporo

@@ -1,0 +1,71 @@
+// A uniform initial stress (docs/theory.md 6.4) in Hencky and Drucker-Prager blocks, point
+// and bond-associated: at F = 1 every integration point holds it exactly (the Hencky
+// inverse b_0 = exp(2 eps_0) reproduces tau_0), the interior of a uniform lattice is in
+// equilibrium, and an affine deformation followed by re-referencing keeps the stress
+// (b_0 <- b).
+#include <catch2/catch.hpp>
+
+#include "periporo/simulation/model.hpp"
+#include "periporo/simulation/re_reference.hpp"
+#include "scene_fixture.hpp"
+
+using namespace periporo;
+
+namespace {
+const char* kSoil =
+    "cohesion=\"2e5\" friction_angle=\"30\" dilation_angle=\"0\" matching=\"outer_cone\"";
+}  // namespace
+
+TEST_CASE("a uniform initial stress is held exactly at F = 1, in equilibrium inside, and kept by re-referencing") {
+  Mat3 sigma0;  // Pa, inside the cone of kSoil (mean -60 kPa)
+  sigma0 << -80e3, 12e3, 0, 12e3, -50e3, 0, 0, 0, -50e3;
+  const std::string initial = "<initial_stress type=\"uniform\" stress=\"-80e3 -50e3 -50e3 12e3\"/>\n";
+  for (const char* material : {"hencky_elastic", "drucker_prager"}) {
+    for (const char* correspondence : {"", "<correspondence type=\"bond_associated\"/>"}) {
+      std::map<std::string, std::string> setting = {{"material", material}, {"upper", "2 2"}};
+      if (std::string(material) == "drucker_prager")
+        setting.insert({{"plugin", "drucker_prager"}, {"material_extra", kSoil}});
+      if (*correspondence) setting["correspondence"] = "type=\"bond_associated\"";
+      testing::Environment env;
+      Scene scene = env.build(testing::block_scene(2, setting, initial));
+      Model& m = scene.simulation->model;
+      m.compute_internal_force(0.0);
+      INFO(material << (*correspondence ? ", bond-associated" : ", point"));
+      double worst = 0, worst_force = 0;
+      Size interior = 0;
+      for (Size i = 0; i < m.point_count(); ++i) {
+        worst = std::max(worst, (m.piola_stress[i] - sigma0).norm() / sigma0.norm());
+        const Vec3 X = m.point_vector(m.reference_position, static_cast<Index>(i));
+        // The force reaches the neighbours' families: 2 horizons from the surface are
+        // affected with the point formulation, 3 with the bond-associated one (theory 3.2).
+        const double inner = (*correspondence ? 3 : 2) * m.horizon;
+        if (X.x() > inner && X.x() < 2 - inner && X.y() > inner && X.y() < 2 - inner)
+          worst_force = std::max(worst_force, m.point_vector(m.force_density, static_cast<Index>(i)).norm() *
+                                                  m.horizon / sigma0.norm()),
+          ++interior;
+      }
+      REQUIRE(interior > 0);
+      CHECK(worst < 1e-12);
+      CHECK(worst_force < 1e-10);
+      // A small affine stretch, then the deformed state becomes the reference.
+      Mat3 F = Mat3::Identity();
+      F(0, 0) = 1.002;
+      F(0, 1) = 0.001;
+      for (Size i = 0; i < m.point_count(); ++i) {
+        const Vec3 X = m.point_vector(m.reference_position, static_cast<Index>(i));
+        const Vec3 u = F * X - X;
+        for (int d = 0; d < 2; ++d) m.displacement[2 * i + d] = u[d];
+      }
+      m.update_positions();
+      m.compute_internal_force(1e-3);
+      const Mat3 tau = m.piola_stress[0] * m.deformation_gradient[0].transpose();
+      CHECK((tau - sigma0).norm() > 1e-4 * sigma0.norm());  // the stretch changed the stress
+      re_reference(m);
+      m.update_positions();
+      m.compute_internal_force(1e-3);
+      double kept = 0;
+      for (Size i = 0; i < m.point_count(); ++i) kept = std::max(kept, (m.piola_stress[i] - tau).norm() / tau.norm());
+      CHECK(kept < 1e-10);
+    }
+  }
+}
