@@ -1,6 +1,7 @@
 // periporo: run, check and list scenes of the periporomechanics framework.
 #include <cstdlib>
 #include <iostream>
+#include <new>
 #include <string>
 
 #include "apps/periporo/commands.hpp"
@@ -96,14 +97,17 @@ int main(int argc, char** argv) {
     }
   }
   if (options.scene.empty()) return usage_error(command + " needs a SCENE file");
-  if (command == "drive") {
-    if (options.threads) return usage_error("drive takes no --threads");
-    return periporo::app::drive_command(options);
+  if (command == "drive" && options.threads) return usage_error("drive takes no --threads");
+  if (command == "check" &&
+      (options.threads || !options.output_directory.empty() || options.overwrite || !options.restart.empty()))
+    return usage_error("check takes only SCENE and --set");
+  try {
+    if (command == "drive") return periporo::app::drive_command(options);
+    if (command == "check") return periporo::app::check_command(options);
+    return periporo::app::run_command(options);
+  } catch (const std::bad_alloc&) {  // the estimate before building (scene_builder) missed
+    std::cerr << "periporo: out of memory: the scene needs more memory than this process may use; coarsen the "
+                 "spacing, or raise the limit (ulimit -v)\n";
+    return 1;
   }
-  if (command == "check") {
-    if (options.threads || !options.output_directory.empty() || options.overwrite || !options.restart.empty())
-      return usage_error("check takes only SCENE and --set");
-    return periporo::app::check_command(options);
-  }
-  return periporo::app::run_command(options);
 }

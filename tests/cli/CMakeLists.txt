@@ -52,3 +52,7 @@ set_tests_properties("cli: the tutorial and the triaxial path write numbers that
 add_test(NAME "cli: a full disk, a lost collection, a cut CSV, SIGHUP and a signal during a stage"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/output_failures.sh $<TARGET_FILE:periporo> ${PROJECT_SOURCE_DIR})
 set_tests_properties("cli: a full disk, a lost collection, a cut CSV, SIGHUP and a signal during a stage" PROPERTIES LABELS cli)
+
+add_test(NAME "cli: a scene beyond the memory available is refused with the estimate"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/memory_limit.sh $<TARGET_FILE:periporo> ${data}/large_3d.xml)
+set_tests_properties("cli: a scene beyond the memory available is refused with the estimate" PROPERTIES LABELS cli)

@@ -1,6 +1,11 @@
 #include "periporo/scene/scene_builder.hpp"
 
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iomanip>
 #include <set>
 #include <sstream>
 
@@ -305,6 +310,43 @@ class SceneReader : private ElementReader {
     }
   }
 
+  // The memory the model will need, from the point count and the bonds per point, against
+  // what the machine offers (MemAvailable, or a smaller address-space limit): refused with
+  // both numbers before the bonds are allocated. Sizes per point and per bond are those
+  // measured by bench_step (docs/performance.md), rounded up.
+  void check_memory(const Model& m) const {
+    const double n = static_cast<double>(m.point_count()), ratio = m.horizon / m.spacing;
+    const double family = dimension_ == 2 ? 3.15 * ratio * ratio : 4.2 * ratio * ratio * ratio;
+    const auto c = doc_.root().child("correspondence");
+    const bool on_bonds = c && std::string(c.attribute("type").value()) == "bond_associated";
+    const double per_bond = 32 + (on_bonds ? 200 : 0);  // lists and search; bond stresses and states
+    const double needed = n * ((dimension_ == 2 ? 1000.0 : 1500.0) + family * per_bond);
+    const double available = available_memory();
+    if (available > 0 && needed > available) {
+      std::ostringstream msg;
+      msg << std::setprecision(3) << "the model needs about " << needed / 1073741824.0 << " GiB (" << n
+          << " points, about " << family << " bonds each" << (on_bonds ? ", bond-associated" : "")
+          << "), more than the " << available / 1073741824.0
+          << " GiB available to this process: coarsen the spacing or use a larger machine";
+      throw InputError(where(doc_.root().child("discretization")), msg.str());
+    }
+  }
+
+  static double available_memory() {
+    double bytes = 0;
+    std::ifstream meminfo("/proc/meminfo");
+    for (std::string key; meminfo >> key;) {
+      double kb = 0;
+      meminfo >> kb;
+      if (key == "MemAvailable:") bytes = kb * 1024;
+      meminfo.ignore(256, '\n');
+    }
+    rlimit limit{};
+    if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
+      bytes = bytes > 0 ? std::min(bytes, static_cast<double>(limit.rlim_cur)) : static_cast<double>(limit.rlim_cur);
+    return bytes;
+  }
+
   void build_bonds(Model& m) {
     const auto in = doc_.root().child("influence");
     const auto ns = doc_.root().child("neighbor_search");
@@ -323,6 +365,7 @@ class SceneReader : private ElementReader {
     } else {
       search = create_default(registry_.neighbor_search, "cell_list");
     }
+    check_memory(m);
     const double cutoff = bond_cutoff(partial_volume_, m.horizon, m.spacing);
     const NeighborLists lists = search->find(m.reference_position, dimension_, cutoff);
     m.bonds = make_bond_families(lists, m.reference_position, dimension_, m.volume, *influence,
