@@ -47,6 +47,7 @@ periporo_test_suite(verification
   verification/test_affine_patch.cpp
   verification/test_point_fields.cpp
   verification/test_initial_stress.cpp
+  verification/test_energy_ledger.cpp
   verification/test_bond_associated.cpp
   verification/test_quadratic_patch.cpp
   verification/test_rigid_rotation.cpp

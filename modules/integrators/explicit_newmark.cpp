@@ -83,6 +83,7 @@ class ExplicitNewmark final : public Integrator {
 
  private:
   void advance(Model& m, double dt) {
+    if (m.energy.enabled && viscous()) account_first_kick_damping(m, dt);
     half_kick_and_drift(m, dt);
     const double t = m.time + dt;
     for (const auto& bc : m.boundaries)
@@ -93,9 +94,14 @@ class ExplicitNewmark final : public Integrator {
     m.update_positions();
     m.compute_internal_force(dt);
     m.compute_body_force(t);
-    if (damping_ == "local") add_local_damping(m);
+    if (damping_ == "local") {
+      if (m.energy.enabled) previous_damping_ = m.damping_force;
+      add_local_damping(m);
+      if (m.energy.enabled) account_local_dissipation(m, start_.displacement());
+    }
     m.assemble_acceleration(t);
     if (damping_ == "adaptive") alpha_ = adaptive_coefficient(m, dt);
+    if (m.energy.enabled && viscous()) account_second_kick_damping(m, dt);
     second_half_kick(m, dt);
     for (const auto& bc : m.boundaries)
       if (bc->prescribes_motion()) bc->impose_motion(m, t);
@@ -146,6 +152,35 @@ class ExplicitNewmark final : public Integrator {
     return std::min(2.0 * std::sqrt(numerator / denominator), 1.9 / dt);
   }
 
+  // The kinetic energy that the damping factors of the two kicks remove, exactly: each
+  // kick against the same kick undamped (the adaptive alpha changes between the kicks and
+  // may be as large as 1.9/dt, where a midpoint estimate of the damping work fails).
+  void account_first_kick_damping(Model& m, double dt) const {
+    const Size D = static_cast<Size>(m.dimension);
+    const double keep = 1.0 - 0.5 * alpha_ * dt, h = 0.5 * dt;
+    m.energy.dissipated += deterministic_sum(m.velocity.size(), [&](Size k) {
+      const double free = m.velocity[k] + h * m.acceleration[k], damped = keep * m.velocity[k] + h * m.acceleration[k];
+      return 0.5 * m.density[k / D] * m.volume[k / D] * (free * free - damped * damped);
+    });
+  }
+  void account_second_kick_damping(Model& m, double dt) const {
+    const Size D = static_cast<Size>(m.dimension);
+    const double scale = 1.0 / (1.0 + 0.5 * alpha_ * dt), h = 0.5 * dt;
+    m.energy.dissipated += deterministic_sum(m.velocity.size(), [&](Size k) {
+      const double free = m.velocity[k] + h * m.acceleration[k];
+      return 0.5 * m.density[k / D] * m.volume[k / D] * (1.0 - scale * scale) * free * free;
+    });
+  }
+
+  // The work of the local damping force over the displacement of the step (trapezoid).
+  void account_local_dissipation(Model& m, const std::vector<double>& u_old) const {
+    const Size D = static_cast<Size>(m.dimension);
+    m.energy.dissipated -= deterministic_sum(m.velocity.size(), [&](Size k) {
+      const double before = previous_damping_.empty() ? 0.0 : previous_damping_[k];
+      return 0.5 * (before + m.damping_force[k]) * (m.displacement[k] - u_old[k]) * m.volume[k / D];
+    });
+  }
+
   void add_local_damping(Model& m) const {
     m.damping_force.resize(m.velocity.size());
     parallel_for_chunks(m.velocity.size(), [&](Size begin, Size end) {
@@ -181,6 +216,7 @@ class ExplicitNewmark final : public Integrator {
   double alpha_;  // adaptive: the value measured at the last step
   double max_speed_;
   double deformation_bound_;
+  std::vector<double> previous_damping_;  // the local damping force of the last step (energy ledger)
   StepSnapshot start_;
 };
 

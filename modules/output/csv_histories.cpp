@@ -127,8 +127,8 @@ class EnergyHistory final : public Output {
     return s;
   }
   static const char* summary() {
-    return "CSV of kinetic, stored (material + stabilisation) energy, external work and "
-           "their balance against time.";
+    return "CSV of kinetic, stored (material + stabilisation) energy, external work, the energy "
+           "dissipated by damping and their balance against time.";
   }
   bool needs_energy() const override { return true; }
   std::vector<std::string> files() const override { return {file_}; }
@@ -138,13 +138,14 @@ class EnergyHistory final : public Output {
   void resume(const std::filesystem::path& directory, const Model& m) override {
     csv_.resume(directory / file_, m.step, kHeader);
   }
-  static constexpr const char* kHeader = "step,time,kinetic,stored,stabilization,external_work,balance";
+  static constexpr const char* kHeader = "step,time,kinetic,stored,stabilization,external_work,balance,dissipated";
+  // balance = kinetic + stored + dissipated - external work: constant in any run.
   void write(const Model& m) override {
     const double kinetic = m.kinetic_energy(), stored = m.stored_energy();
     auto& row = csv_.row();
     row << m.step << "," << m.time << "," << kinetic << "," << stored << ","
         << m.stabilization_energy() << "," << m.energy.external_work << ","
-        << kinetic + stored - m.energy.external_work;
+        << kinetic + stored + m.energy.dissipated - m.energy.external_work << "," << m.energy.dissipated;
     csv_.end_row();
   }
 

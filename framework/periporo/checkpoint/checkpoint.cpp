@@ -155,6 +155,7 @@ void describe_datasets(hid_t file, const Model& m) {
   describe(file, "step", "1", "-", "steps taken in the main run (an integer)");
   describe(file, "time", "1", "s", "simulated time");
   describe(file, "external_work", "1", "J" + per, "work of the external forces so far (energy ledger)");
+  describe(file, "dissipated", "1", "J" + per, "energy removed by damping so far (energy ledger)");
   describe(file, "previous_external_force", vector, "N/m^3", "external force density of the last step (ledger)");
   describe(file, "damping_force", vector, "N/m^3", "damping force density of the last step");
   describe(file, "reference_position", vector, "m", "reference positions X (moved by re-referencing)");
@@ -203,6 +204,7 @@ void write_checkpoint(const Simulation& simulation, const std::string& scene_tex
     write_number(h5.get(), "step", static_cast<double>(m.step));
     write_number(h5.get(), "time", m.time);
     write_number(h5.get(), "external_work", m.energy.external_work);
+    write_number(h5.get(), "dissipated", m.energy.dissipated);
     write_doubles(h5.get(), "previous_external_force", m.energy.previous_external_force.data(),
                   m.energy.previous_external_force.size());
     write_doubles(h5.get(), "damping_force", m.damping_force.data(), m.damping_force.size());
@@ -257,6 +259,7 @@ void restore_checkpoint(Simulation& simulation, const fs::path& file) {
     std::copy(values.begin(), values.end(), data);
   });
   m.energy.external_work = read_doubles(h5.get(), "external_work", file).at(0);
+  m.energy.dissipated = read_doubles(h5.get(), "dissipated", file).at(0);
   m.energy.previous_external_force = read_doubles(h5.get(), "previous_external_force", file);
   m.damping_force = read_doubles(h5.get(), "damping_force", file);
   if (m.bond_failure.critical_stretch > 0) {  // (the shape tensors with broken bonds are restored above)

@@ -43,6 +43,7 @@ struct ExtraField {
 struct EnergyLedger {
   bool enabled = false;
   double external_work = 0;  // work of body forces, tractions and support reactions
+  double dissipated = 0;     // energy removed by the integrator's damping (>= 0)
   std::vector<double> previous_external_force;  // per dof, force per volume at the last step
 };
 
