@@ -76,7 +76,10 @@ TEST_CASE("re-referencing an equilibrated geostatic column keeps its stress and 
   }
   INFO("|F - 1| " << worst_F << ", stress change " << worst / scale);
   CHECK(worst_F < 1e-12);
-  CHECK(worst / scale < 1e-12);
+  // The stress is recomputed through the material (b^e, its eigen-decomposition, the
+  // exponential map): round-off of a few 1e-13 relative, 1.06e-12 in the sanitized
+  // build; 1e-10 leaves room for that and still catches any change of the state.
+  CHECK(worst / scale < 1e-10);
   std::vector<double> plastic(m.point_count(), 0.0);
   m.material_output(0, 0, plastic);
   for (double e : plastic) CHECK(std::abs(e) < 1e-12);
