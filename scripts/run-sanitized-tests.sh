@@ -12,7 +12,7 @@ cmake --build "$build" -j "$(nproc)"
 cd "$build"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/scripts/lsan.supp}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/scripts/lsan.supp:print_suppressions=0}
 # The example-1 regression (10 000 steps of plastic flow) takes 4-6 minutes under the
 # sanitizers and runs no code that the smaller plasticity, pressure and footing tests do
 # not; the two Sainte-Monique regressions (11 000 points, thousands of steps) take more
