@@ -4,32 +4,15 @@
 
 #include "materials/drucker_prager/return_map.hpp"
 #include "periporo/base/multiversion.hpp"
+#include "periporo/base/tensor.hpp"
 #include "periporo/constitutive/hencky.hpp"
 
 namespace periporo::drucker_prager {
 
 namespace {
 
-// A symmetric tensor stored as xx yy zz xy yz xz from slot `first` on.
-Mat3 load_symmetric(const double* s, Size first) {
-  const double* t = s + first;
-  Mat3 b;
-  b << t[0], t[3], t[5], t[3], t[1], t[4], t[5], t[4], t[2];
-  return b;
-}
-
-void store_symmetric(const Mat3& b, double* s, Size first) {
-  double* t = s + first;
-  t[0] = b(0, 0);
-  t[1] = b(1, 1);
-  t[2] = b(2, 2);
-  t[3] = 0.5 * (b(0, 1) + b(1, 0));
-  t[4] = 0.5 * (b(1, 2) + b(2, 1));
-  t[5] = 0.5 * (b(0, 2) + b(2, 0));
-}
-
-Mat3 load_be(const double* s) { return load_symmetric(s, be_xx); }
-void store_be(const Mat3& b, double* s) { store_symmetric(b, s, be_xx); }
+Mat3 load_be(const double* s) { return load_symmetric(s + be_xx); }
+void store_be(const Mat3& b, double* s) { store_symmetric(b, s + be_xx); }
 
 PERIPORO_MULTIVERSION void update_batch(const StressUpdate& batch, const Parameters& p) {
   for (Size k = 0; k < batch.count; ++k) {
@@ -102,7 +85,7 @@ std::string DruckerPrager::set_initial_stress(double* s, const Mat3& kirchhoff) 
            ", " + std::to_string(tau[2]) + " Pa) lies outside the yield surface";
   const Mat3 be = hencky::assemble((2.0 * eps).array().exp().matrix(), eig.eigenvectors());
   store_be(be, s);
-  store_symmetric(be, s, be0_xx);
+  store_symmetric(be, s + be0_xx);
   return {};
 }
 
@@ -147,7 +130,7 @@ void DruckerPrager::evaluate_output(const StressUpdate& batch, std::size_t field
     const double* s = batch.state + k * batch.state_stride;
     switch (field) {
       case 0: values[k] = equivalent_plastic_shear_strain(batch.F_new[batch.points[k]], load_be(s),
-                                                        load_symmetric(s, be0_xx));
+                                                        load_symmetric(s + be0_xx));
         break;
       case 1: values[k] = s[volumetric]; break;
       case 2: values[k] = s[zeta]; break;

@@ -8,6 +8,7 @@
 
 #include "materials/elastic/elastic_materials.hpp"
 #include "periporo/base/multiversion.hpp"
+#include "periporo/base/tensor.hpp"
 #include "periporo/constitutive/hencky.hpp"
 
 namespace periporo::elastic {
@@ -17,28 +18,13 @@ namespace {
 // State: b_0 then b, each as xx yy zz xy yz xz.
 constexpr Size kInitial = 0, kCurrent = 6;
 
-Mat3 load(const double* s) {
-  Mat3 b;
-  b << s[0], s[3], s[5], s[3], s[1], s[4], s[5], s[4], s[2];
-  return b;
-}
-
-void store(const Mat3& b, double* s) {
-  s[0] = b(0, 0);
-  s[1] = b(1, 1);
-  s[2] = b(2, 2);
-  s[3] = 0.5 * (b(0, 1) + b(1, 0));
-  s[4] = 0.5 * (b(1, 2) + b(2, 1));
-  s[5] = 0.5 * (b(0, 2) + b(2, 0));
-}
-
 PERIPORO_MULTIVERSION void hencky_stress(const StressUpdate& batch, const ElasticModuli& moduli) {
   for (Size k = 0; k < batch.count; ++k) {
     const Index i = batch.points[k];
     double* s = batch.state + k * batch.state_stride;
     const Mat3& F = batch.F_new[i];
-    const Mat3 b = F * load(s + kInitial) * F.transpose();
-    store(b, s + kCurrent);
+    const Mat3 b = F * load_symmetric(s + kInitial) * F.transpose();
+    store_symmetric(b, s + kCurrent);
     const hencky::Principal pr = hencky::decompose(b);
     const Mat3 tau = hencky::assemble(hencky::principal_kirchhoff(pr.log_strain, moduli), pr.axes);
     batch.P[i] = tau * F.inverse().transpose();
@@ -59,7 +45,7 @@ std::vector<StateVariable> HenckyElastic::state_layout() const {
 
 void HenckyElastic::initialize_state(double* state, Size count) const {
   for (Size k = 0; k < count; ++k)
-    for (Size part : {kInitial, kCurrent}) store(Mat3::Identity(), state + k * 12 + part);
+    for (Size part : {kInitial, kCurrent}) store_symmetric(Mat3::Identity(), state + k * 12 + part);
 }
 
 // The elastic log strains of tau_0: eps_A = p0/(3K) + (tau_A - p0)/(2 mu) (the Hencky
@@ -70,8 +56,8 @@ std::string HenckyElastic::set_initial_stress(double* state, const Mat3& kirchho
   const double p0 = tau.mean();
   const Vec3 eps = Vec3::Constant(p0 / (3 * moduli_.bulk)) + (tau - Vec3::Constant(p0)) / (2 * moduli_.shear);
   const Mat3 b0 = hencky::assemble((2.0 * eps).array().exp().matrix(), eig.eigenvectors());
-  store(b0, state + kInitial);
-  store(b0, state + kCurrent);
+  store_symmetric(b0, state + kInitial);
+  store_symmetric(b0, state + kCurrent);
   return {};
 }
 
@@ -85,7 +71,7 @@ void HenckyElastic::update_stress(const StressUpdate& batch) const { hencky_stre
 bool HenckyElastic::stored_energy(const StressUpdate& batch, double* energy) const {
   for (Size k = 0; k < batch.count; ++k) {
     const Mat3& F = batch.F_new[batch.points[k]];
-    const Mat3 b = F * load(batch.state + k * batch.state_stride + kInitial) * F.transpose();
+    const Mat3 b = F * load_symmetric(batch.state + k * batch.state_stride + kInitial) * F.transpose();
     energy[k] = hencky::energy(hencky::decompose(b).log_strain, moduli_);
   }
   return true;

@@ -17,4 +17,19 @@ inline Mat3 cofactor(const Mat3& F) {
   return C;
 }
 
+// A symmetric tensor stored as six values xx yy zz xy yz xz (material states).
+inline Mat3 load_symmetric(const double* t) {
+  Mat3 b;
+  b << t[0], t[3], t[5], t[3], t[1], t[4], t[5], t[4], t[2];
+  return b;
+}
+inline void store_symmetric(const Mat3& b, double* t) {
+  t[0] = b(0, 0);
+  t[1] = b(1, 1);
+  t[2] = b(2, 2);
+  t[3] = 0.5 * (b(0, 1) + b(1, 0));
+  t[4] = 0.5 * (b(1, 2) + b(2, 1));
+  t[5] = 0.5 * (b(0, 2) + b(2, 0));
+}
+
 }  // namespace periporo
