@@ -3,6 +3,7 @@ configure_file(periporo/base/version.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/version
 add_library(periporo_core SHARED
   periporo/base/error.cpp
   periporo/base/expression.cpp
+  periporo/base/expression_derivative.cpp
   periporo/base/parameters.cpp
   periporo/base/registry.cpp
   periporo/base/schedule.cpp

@@ -42,11 +42,13 @@ periporo_test_suite(unit
   unit/test_surface_loads.cpp
   unit/test_hencky.cpp
   unit/test_scene_parameters.cpp
+  unit/test_expression.cpp
   unit/test_landslide_measures.cpp)
 periporo_test_suite(verification
   verification/test_affine_patch.cpp
   verification/test_point_fields.cpp
   verification/test_initial_stress.cpp
+  verification/test_expression_fields.cpp
   verification/test_energy_ledger.cpp
   verification/test_bond_associated.cpp
   verification/test_quadratic_patch.cpp

@@ -72,18 +72,16 @@ void DruckerPrager::initialize_state(double* state, Size count) const {
   }
 }
 
-// docs/theory.md 6.4: principal elastic log strains eps_A = p0/(3K) + (tau_A - p0)/(2 mu),
-// b^e_0 = sum exp(2 eps_A) e_A (x) e_A; the stress must lie inside the initial cone.
+// b^e_0 of the elastic strain that carries tau_0 (hencky::strain_of_stress, docs/theory.md
+// 6.4); the stress must lie inside the initial cone.
 std::string DruckerPrager::set_initial_stress(double* s, const Mat3& kirchhoff) const {
-  Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (kirchhoff + kirchhoff.transpose()));
-  const Vec3 tau = eig.eigenvalues();
-  const double p0 = tau.mean();
-  const ElasticModuli& e = parameters_.elastic;
-  const Vec3 eps = (Vec3::Constant(p0 / (3 * e.bulk)) + (tau - Vec3::Constant(p0)) / (2 * e.shear)).eval();
-  if (return_map(eps, s[zeta], parameters_).kind != Return::elastic)
+  const hencky::ElasticStrain elastic = hencky::strain_of_stress(kirchhoff, parameters_.elastic);
+  if (return_map(elastic.log_strain, s[zeta], parameters_).kind != Return::elastic) {
+    const Vec3& tau = elastic.principal_stress;
     return "the initial stress (principal " + std::to_string(tau[0]) + ", " + std::to_string(tau[1]) +
            ", " + std::to_string(tau[2]) + " Pa) lies outside the yield surface";
-  const Mat3 be = hencky::assemble((2.0 * eps).array().exp().matrix(), eig.eigenvectors());
+  }
+  const Mat3 be = elastic.left_cauchy_green();
   store_be(be, s);
   store_symmetric(be, s + be0_xx);
   return {};

@@ -34,6 +34,9 @@ class LinearElastic final : public IsotropicElastic {
  public:
   using IsotropicElastic::IsotropicElastic;
   static const char* summary();
+  std::vector<StateVariable> state_layout() const override;
+  std::string set_initial_stress(double* state, const Mat3& kirchhoff) const override;
+  void re_reference_state(double* state, Size count) const override;
   void update_stress(const StressUpdate& batch) const override;
   bool stored_energy(const StressUpdate& batch, double* energy) const override;
 };

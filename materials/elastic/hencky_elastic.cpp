@@ -3,7 +3,6 @@
 // An initial (in-situ) stress is held as the left Cauchy-Green tensor b_0 of the elastic
 // strain that produces it (docs/theory.md 6.4), and b = F b_0 F^T; the current b is kept
 // too, so that re-referencing (F = 1 from then on) keeps the stress: b_0 <- b.
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include "materials/elastic/elastic_materials.hpp"
@@ -48,14 +47,9 @@ void HenckyElastic::initialize_state(double* state, Size count) const {
     for (Size part : {kInitial, kCurrent}) store_symmetric(Mat3::Identity(), state + k * 12 + part);
 }
 
-// The elastic log strains of tau_0: eps_A = p0/(3K) + (tau_A - p0)/(2 mu) (the Hencky
-// inverse, docs/theory.md 6.4), b_0 = sum exp(2 eps_A) e_A (x) e_A.
+// b_0 of the elastic strain that carries tau_0 (hencky::strain_of_stress).
 std::string HenckyElastic::set_initial_stress(double* state, const Mat3& kirchhoff) const {
-  Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (kirchhoff + kirchhoff.transpose()));
-  const Vec3 tau = eig.eigenvalues();
-  const double p0 = tau.mean();
-  const Vec3 eps = Vec3::Constant(p0 / (3 * moduli_.bulk)) + (tau - Vec3::Constant(p0)) / (2 * moduli_.shear);
-  const Mat3 b0 = hencky::assemble((2.0 * eps).array().exp().matrix(), eig.eigenvectors());
+  const Mat3 b0 = hencky::strain_of_stress(kirchhoff, moduli_).left_cauchy_green();
   store_symmetric(b0, state + kInitial);
   store_symmetric(b0, state + kCurrent);
   return {};

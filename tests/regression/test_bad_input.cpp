@@ -3,6 +3,8 @@
 // 4 influence, 7 materials, 8 bodies, 9 integrator, 10+ the extra elements.
 #include <catch2/catch.hpp>
 
+#include "periporo/constitutive/elastic_moduli.hpp"
+#include "periporo/interfaces/constitutive_model.hpp"
 #include "scene_fixture.hpp"
 
 using namespace periporo;
@@ -242,11 +244,32 @@ TEST_CASE("a lattice beyond the size limits is refused before it is built") {
   CHECK_THAT(error_of(testing::block_scene(3, {{"ratio", "900"}})), Contains("bonds: check the horizon ratio"));
 }
 
+namespace {
+// A plugin author's material that keeps the interface's default: no initial stress.
+class StressFree final : public ConstitutiveModel {
+ public:
+  explicit StressFree(const Parameters& p) : moduli_(elastic_moduli_from(p)) {}
+  static ParameterSchema schema() { return elastic_moduli_schema(); }
+  static const char* summary() { return "test: zero stress"; }
+  ElasticModuli elastic_moduli() const override { return moduli_; }
+  void update_stress(const StressUpdate& batch) const override {
+    for (Size k = 0; k < batch.count; ++k) batch.P[batch.points[k]] = Mat3::Zero();
+  }
+
+ private:
+  ElasticModuli moduli_;
+};
+}  // namespace
+
 TEST_CASE("initial stress: unsupported material, stress outside the cone, bad surface") {
   const std::string geostatic = "<initial_stress type=\"geostatic\" surface=\"1\" K0=\"0.5\"/>\n";
-  CHECK_THAT(error_of(testing::block_scene(2, {{"material", "linear_elastic"}}, geostatic)),
-             Contains("test.xml:10: <initial_stress>") && Contains("material 'm' at point") &&
-                 Contains("does not support an initial stress"));
+  {
+    testing::Environment env;
+    env.registry.material.add<StressFree>("stress_free");
+    CHECK_THROWS_WITH(env.build(testing::block_scene(2, {{"material", "stress_free"}}, geostatic)),
+                      Contains("test.xml:10: <initial_stress>") && Contains("material 'm' at point") &&
+                          Contains("does not support an initial stress"));
+  }
   // Each type's attributes, and only those.
   CHECK_THAT(error_of(testing::block_scene(2, {}, "<initial_stress type=\"uniform\" stress=\"1 2 3\"/>\n")),
              Contains("test.xml:10: <initial_stress>") && Contains("attribute 'stress': needs 4 components (xx yy zz xy), not 3"));

@@ -1,4 +1,4 @@
-// A uniform initial stress (docs/theory.md 6.4) in Hencky and Drucker-Prager blocks, point
+// A uniform initial stress (docs/theory.md 6.4) in Hencky, Drucker-Prager and linear blocks, point
 // and bond-associated: at F = 1 every integration point holds it exactly (the Hencky
 // inverse b_0 = exp(2 eps_0) reproduces tau_0), the interior of a uniform lattice is in
 // equilibrium, and an affine deformation followed by re-referencing keeps the stress
@@ -7,6 +7,7 @@
 
 #include "periporo/simulation/model.hpp"
 #include "periporo/simulation/re_reference.hpp"
+#include "material_fixture.hpp"
 #include "scene_fixture.hpp"
 
 using namespace periporo;
@@ -20,7 +21,7 @@ TEST_CASE("a uniform initial stress is held exactly at F = 1, in equilibrium ins
   Mat3 sigma0;  // Pa, inside the cone of kSoil (mean -60 kPa)
   sigma0 << -80e3, 12e3, 0, 12e3, -50e3, 0, 0, 0, -50e3;
   const std::string initial = "<initial_stress type=\"uniform\" stress=\"-80e3 -50e3 -50e3 12e3\"/>\n";
-  for (const char* material : {"hencky_elastic", "drucker_prager"}) {
+  for (const char* material : {"hencky_elastic", "drucker_prager", "linear_elastic"}) {
     for (const char* correspondence : {"", "<correspondence type=\"bond_associated\"/>"}) {
       std::map<std::string, std::string> setting = {{"material", material}, {"upper", "2 2"}};
       if (std::string(material) == "drucker_prager")
@@ -58,7 +59,9 @@ TEST_CASE("a uniform initial stress is held exactly at F = 1, in equilibrium ins
       }
       m.update_positions();
       m.compute_internal_force(1e-3);
-      const Mat3 tau = m.piola_stress[0] * m.deformation_gradient[0].transpose();
+      // What re-referencing keeps: tau (finite strain), or sigma = P (small strain).
+      const bool small_strain = std::string(material) == "linear_elastic";
+      const Mat3 tau = m.piola_stress[0] * (small_strain ? Mat3(Mat3::Identity()) : Mat3(m.deformation_gradient[0].transpose()));
       CHECK((tau - sigma0).norm() > 1e-4 * sigma0.norm());  // the stretch changed the stress
       re_reference(m);
       m.update_positions();
@@ -68,4 +71,50 @@ TEST_CASE("a uniform initial stress is held exactly at F = 1, in equilibrium ins
       CHECK(kept < 1e-10);
     }
   }
+}
+
+TEST_CASE("linear elasticity with an initial stress: P = sigma_0 + C : eps derives from its stored energy") {
+  const auto model = testing::make_material("elastic", "linear_elastic", {{"bulk_modulus", "1e6"}, {"shear_modulus", "6e5"}});
+  std::vector<double> state(12);
+  model->initialize_state(state.data(), 1);
+  Mat3 sigma0;
+  sigma0 << -8e4, 1.2e4, 3e3, 1.2e4, -5e4, -2e3, 3e3, -2e3, -4e4;
+  REQUIRE(model->set_initial_stress(state.data(), sigma0).empty());
+  const auto evaluate = [&](const Mat3& F, Mat3& P) {
+    const Index point = 0;
+    const Mat3 F_old = Mat3::Identity();
+    std::vector<double> s = state;
+    StressUpdate batch;
+    batch.points = &point;
+    batch.count = 1;
+    batch.F_old = &F_old;
+    batch.F_new = &F;
+    batch.P = &P;
+    batch.state = s.data();
+    batch.state_stride = 12;
+    double energy = 0;
+    model->update_stress(batch);
+    REQUIRE(model->stored_energy(batch, &energy));
+    return energy;
+  };
+  Mat3 F;
+  F << 1.003, 0.002, -0.001, 0.0005, 0.998, 0.0015, 0.001, -0.002, 1.001;
+  Mat3 P;
+  evaluate(F, P);
+  const double h = 1e-6;
+  double worst = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      Mat3 plus = F, minus = F, unused;
+      plus(i, j) += h;
+      minus(i, j) -= h;
+      // W is quadratic in F: the central difference is exact but for round-off (|W| h^-1 eps ~ 1e-6 Pa).
+      const double dW = (evaluate(plus, unused) - evaluate(minus, unused)) / (2 * h);
+      worst = std::max(worst, std::abs(dW - P(i, j)) / sigma0.norm());
+    }
+  INFO("worst |dW/dF - P| / |sigma_0| = " << worst);
+  CHECK(worst < 1e-8);
+  Mat3 at_rest;
+  evaluate(Mat3::Identity(), at_rest);
+  CHECK((at_rest - sigma0).norm() < 1e-12 * sigma0.norm());
 }

@@ -70,4 +70,24 @@ inline Mat3 assemble(const Vec3& principal, const Mat3& axes) {
   return axes * principal.asDiagonal() * axes.transpose();
 }
 
+// The elastic strain that carries a given Kirchhoff stress, the inverse of the law above
+// (docs/theory.md 6.4): eps_A = p0/(3K) + (tau_A - p0)/(2 mu) on the principal axes of tau,
+// p0 the mean of tau_A. Its b = sum exp(2 eps_A) n_A (x) n_A encodes an initial stress.
+struct ElasticStrain {
+  Vec3 log_strain;        // eps_A
+  Vec3 principal_stress;  // tau_A
+  Mat3 axes;
+  Mat3 left_cauchy_green() const { return assemble((2.0 * log_strain).array().exp().matrix(), axes); }
+};
+
+inline ElasticStrain strain_of_stress(const Mat3& kirchhoff, const ElasticModuli& e) {
+  Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (kirchhoff + kirchhoff.transpose()));
+  ElasticStrain s;
+  s.principal_stress = eig.eigenvalues();
+  s.axes = eig.eigenvectors();
+  const double p0 = s.principal_stress.mean();
+  s.log_strain = Vec3::Constant(p0 / (3 * e.bulk)) + (s.principal_stress - Vec3::Constant(p0)) / (2 * e.shear);
+  return s;
+}
+
 }  // namespace periporo::hencky

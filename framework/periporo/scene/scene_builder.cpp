@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iomanip>
 #include <set>
+#include <optional>
 #include <sstream>
 
 #include "periporo/base/registry.hpp"
@@ -21,6 +22,7 @@
 #include "periporo/scene/scene_parameters.hpp"
 #include "periporo/scene/scene_schema.hpp"
 #include "periporo/scene/xml_document.hpp"
+#include "periporo/base/expression.hpp"
 #include "periporo/simulation/initial_stress.hpp"
 #include "periporo/simulation/setup_context.hpp"
 
@@ -61,6 +63,7 @@ class SceneReader : private ElementReader {
     read_correspondence(m);
     m.prepare();
     read_initial_stress(m);
+    read_initial_velocity(*sim);
     read_integrator(*sim);
     read_stages(*sim);
     read_events(*sim);
@@ -89,7 +92,9 @@ class SceneReader : private ElementReader {
         "plugins", "discretization", "influence", "neighbor_search", "correspondence", "stabilization",
         "materials", "bodies", "regions", "integrator", "boundary_conditions", "outputs", "checkpoint",
         "initial_stress", "bond_failure", "parameters", "stages", "events", "diagnostics"};
-    expect_children(root, sections);
+    std::vector<std::string> allowed = sections;
+    allowed.push_back("initial_velocity");  // one per region
+    expect_children(root, allowed);
     expect_at_most_one(root, sections);
     const Parameters p = params(root, scene_schema::root());
     dimension_ = static_cast<int>(p.integer("dimension"));
@@ -440,7 +445,9 @@ class SceneReader : private ElementReader {
     std::vector<char> held(D * m.point_count());
     for (std::size_t k = 0; k < m.boundaries.size(); ++k) {
       const std::string type = boundary_nodes_[k].attribute("type").value();
-      if (type != "prescribed_displacement" && type != "prescribed_velocity") continue;
+      if (type != "prescribed_displacement" && type != "prescribed_velocity" &&
+          type != "prescribed_displacement_field")
+        continue;
       if (std::find(removed.begin(), removed.end(), m.boundary_names[k]) != removed.end()) continue;
       std::fill(held.begin(), held.end(), 0);
       m.boundaries[k]->mark_supported(m, held);
@@ -477,6 +484,12 @@ class SceneReader : private ElementReader {
     only_for("surface", "geostatic");
     only_for("K0", "geostatic");
     const SetupContext context(m, regions_);
+    if (p.string("type") == "field") {
+      read_initial_stress_field(m, p, context.region(p).points);
+      return;
+    }
+    for (const char* c : {"xx", "yy", "zz", "xy", "yz", "xz"})
+      if (p.has(c)) p.fail(c, "belongs to type=\"field\", not \"" + p.string("type") + "\"");
     if (p.string("type") == "uniform") {
       const auto& v = p.real_list("stress");
       const std::size_t wanted = dimension_ == 2 ? 4 : 6;
@@ -515,6 +528,76 @@ class SceneReader : private ElementReader {
         apply_initial_stress(m, context.region(p).points,
                              [&](const Vec3& X, double density) { return field.kirchhoff(X, density, dimension_); });
     if (!complaint.empty()) throw InputError(p.where(), complaint);
+  }
+
+  // <initial_stress type="field">: sigma(X) component by component (Cauchy = Kirchhoff in
+  // the in-situ reference, J = 1).
+  void read_initial_stress_field(Model& m, const Parameters& p, const std::vector<Index>& points) const {
+    const std::vector<std::pair<std::string, std::pair<int, int>>> components = {
+        {"xx", {0, 0}}, {"yy", {1, 1}}, {"zz", {2, 2}}, {"xy", {0, 1}}, {"yz", {1, 2}}, {"xz", {0, 2}}};
+    std::vector<std::pair<std::optional<Expression>, std::pair<int, int>>> field;
+    for (const auto& [name, ij] : components) {
+      if (dimension_ == 2 && (name == "yz" || name == "xz") && p.has(name))
+        p.fail(name, "a plane-strain stress has no " + name + " component");
+      field.emplace_back(position_expression(p, name), ij);
+    }
+    const std::string complaint = apply_initial_stress(m, points, [&](const Vec3& X, double) {
+      Mat3 sigma = Mat3::Zero();
+      for (std::size_t k = 0; k < field.size(); ++k) {
+        if (!field[k].first) continue;
+        const auto [i, j] = field[k].second;
+        sigma(i, j) = sigma(j, i) = evaluate_at(*field[k].first, p, components[k].first, X);
+      }
+      return sigma;
+    });
+    if (!complaint.empty()) throw InputError(p.where(), complaint);
+  }
+
+  // <initial_velocity region vx vy vz>: v(X) at t = 0 (after the stages); regions of two
+  // elements must not overlap (the second would silently win).
+  void read_initial_velocity(Simulation& sim) const {
+    const Model& m = sim.model;
+    const SetupContext context(m, regions_);
+    const Size D = static_cast<Size>(dimension_);
+    std::vector<int> owner(m.point_count(), 0);
+    for (const auto& n : doc_.root().children("initial_velocity")) {
+      expect_children(n, {});
+      const Parameters p = params(n, scene_schema::initial_velocity());
+      if (dimension_ == 2 && p.has("vz")) p.fail("vz", "there is no z component in a 2D scene");
+      const std::vector<std::optional<Expression>> v = {position_expression(p, "vx"), position_expression(p, "vy"),
+                                                        position_expression(p, "vz")};
+      for (Index i : context.region(p).points) {
+        if (owner[i] != 0)
+          throw InputError(where(n), "its region overlaps the <initial_velocity> at line " +
+                                         std::to_string(owner[i]) + " (point " + std::to_string(i) +
+                                         "); give each point one initial velocity");
+        owner[i] = where(n).line;
+        const Vec3 X = m.point_vector(m.reference_position, i);
+        for (Size c = 0; c < D; ++c)
+          if (v[c]) sim.initial_velocity.emplace_back(D * i + c, evaluate_at(*v[c], p, std::string("v") + "xyz"[c], X));
+      }
+    }
+  }
+
+  std::optional<Expression> position_expression(const Parameters& p, const std::string& name) const {
+    if (!p.has(name)) return std::nullopt;
+    try {
+      return Expression::parse(p.string(name), {},
+                               dimension_ == 2 ? std::vector<std::string>{"x", "y"}
+                                               : std::vector<std::string>{"x", "y", "z"});
+    } catch (const ExpressionError& e) {
+      p.fail(name, e.what());
+    }
+  }
+  double evaluate_at(const Expression& e, const Parameters& p, const std::string& name, const Vec3& X) const {
+    try {
+      return e.evaluate(X.data());
+    } catch (const ExpressionError& error) {
+      std::ostringstream at;
+      at << error.what() << " at (" << X[0] << ", " << X[1] << (dimension_ == 3 ? ", " + std::to_string(X[2]) : "")
+         << ")";
+      p.fail(name, at.str());
+    }
   }
 
   // An <integrator> element: the integrator, the span it runs (end_time) and its step.
@@ -790,6 +873,9 @@ std::vector<SceneElementDoc> scene_element_docs() {
        none()},
       {"periporo/initial_stress", "In-situ stress at t = 0, encoded in each material's state "
                                   "(materials without initial-stress support refuse it).", initial_stress()},
+      {"periporo/initial_velocity", "Velocity at t = 0 of the points of a region, as expressions of the reference "
+                                    "position (several elements for several regions; they must not overlap).",
+       initial_velocity()},
       {"periporo/stages/stage", "A preparatory stage before t = 0 with its own <integrator> child (whose end_time "
                                 "is the stage's duration), e.g. damped equilibration under gravity. Stages run in order on negative times; outputs begin at t = 0.", stage()},
       {"periporo/boundary_conditions/boundary", "Attributes that every boundary condition takes besides "

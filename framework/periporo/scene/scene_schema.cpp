@@ -122,9 +122,10 @@ ParameterSchema checkpoint() {
 
 ParameterSchema initial_stress() {
   ParameterSchema s;
-  s.choice("type", {"geostatic", "uniform"},
+  s.choice("type", {"geostatic", "uniform", "field"},
            "geostatic: sigma_v = -rho g depth below the ground surface, sigma_h = K0 sigma_v "
-           "(docs/theory.md 6.4); uniform: the same stress everywhere (attribute stress).");
+           "(docs/theory.md 6.4); uniform: the same stress everywhere (attribute stress); field: each "
+           "component an expression of the reference position (attributes xx yy zz xy, and yz xz in 3D).");
   s.string("region", "Region whose points start stressed ('all' for every point).").default_value("all");
   s.real_list("surface", "m", "geostatic: ground surface, one height (level ground), or 'x1 H1; x2 H2; ...' "
                               "pairs with increasing x (piecewise linear, constant beyond the ends). "
@@ -134,12 +135,28 @@ ParameterSchema initial_stress() {
   s.real_list("stress", "Pa", "uniform: the Cauchy stress, tension positive, as 'xx yy zz xy' in 2D (zz the "
                               "out-of-plane stress of plane strain) or 'xx yy zz xy yz xz' in 3D.")
       .optional();
+  for (const char* c : {"xx", "yy", "zz", "xy", "yz", "xz"})
+    s.string(c, std::string("field: Cauchy stress component ") + c +
+                    " (Pa, tension positive) as an expression of x, y (, z); scene parameters enter as ${name}. "
+                    "Left out: 0.")
+        .optional();
   s.real("gravity", "m/s^2", "g used for the overburden (match the body force).").positive().default_value("9.81");
   s.real("water_density", "kg/m^3", "Pore water with its table at the ground surface (undrained total-stress "
                                     "analysis): K0 acts on effective stresses, sigma_h = K0 (sigma_v + u) - u, "
                                     "u = rho_w g depth; 0: dry.")
       .non_negative()
       .default_value("0");
+  return s;
+}
+
+ParameterSchema initial_velocity() {
+  ParameterSchema s;
+  s.string("region", "Region whose points start moving ('all' for every point).").default_value("all");
+  for (const char* c : {"vx", "vy", "vz"})
+    s.string(c, std::string("Velocity component ") + c[1] +
+                    " (m/s) at t = 0 as an expression of the reference position x, y (, z in 3D); scene "
+                    "parameters enter as ${name}. Left out: 0.")
+        .optional();
   return s;
 }
 

@@ -18,6 +18,7 @@ ParameterSchema strip();
 ParameterSchema ball();
 ParameterSchema checkpoint();
 ParameterSchema initial_stress();
+ParameterSchema initial_velocity();
 ParameterSchema bond_failure();
 ParameterSchema stage();
 ParameterSchema event();

@@ -130,6 +130,7 @@ int Simulation::run(const std::filesystem::path& directory,
     if (const int signal = run_stages(directory, progress, control)) return signal;
   }
   if (!control.resume) {
+    for (const auto& [dof, v] : initial_velocity) model.velocity[dof] = v;
     for (auto& o : outputs) o.output->open(directory);
     try {
       integrator->initialize(model);

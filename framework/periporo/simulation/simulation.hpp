@@ -58,6 +58,9 @@ class Simulation {
   std::vector<Stage> stages;                // run before t = 0, in order
   std::vector<Event> events;
   std::vector<StageReport> stage_reports;   // filled as the stages finish
+  // (dof, v): the scene's initial velocity, set at t = 0 after the stages (prescribed
+  // motion then overwrites the components it holds).
+  std::vector<std::pair<Size, double>> initial_velocity;
 
   long total_steps() const;
   // Runs the stages (writing their reports to stages.csv in `directory`, which must
