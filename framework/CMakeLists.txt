@@ -26,6 +26,7 @@ add_library(periporo_core SHARED
   periporo/mechanics/bond_associated_force.cpp
   periporo/mechanics/bond_associated_correspondence.cpp
   periporo/mechanics/stable_time_step.cpp
+  periporo/simulation/constraint_layer.cpp
   periporo/simulation/initial_stress.cpp
   periporo/simulation/model.cpp
   periporo/simulation/re_reference.cpp

@@ -66,6 +66,7 @@ std::string describe(const Scene& scene) {
                   s.time_step / estimate, estimate);
     text += line;
   }
+  for (const auto& w : scene.warnings) text += "warning    " + w + "\n";
   for (const auto& stage : s.stages) {
     std::snprintf(line, sizeof line, "stage      %s: %g s before t = 0, time step %g s [%s]%s\n", stage.name.c_str(),
                   stage.duration, stage.time_step, stage.time_step_origin.c_str(),

@@ -23,6 +23,7 @@
 #include "periporo/scene/scene_schema.hpp"
 #include "periporo/scene/xml_document.hpp"
 #include "periporo/base/expression.hpp"
+#include "periporo/simulation/constraint_layer.hpp"
 #include "periporo/simulation/initial_stress.hpp"
 #include "periporo/simulation/setup_context.hpp"
 
@@ -68,6 +69,7 @@ class SceneReader : private ElementReader {
     read_stages(*sim);
     read_events(*sim);
     check_conflicting_motion(*sim);
+    check_layer_thickness(*sim);
     read_outputs(*sim);
     read_checkpoint(*sim);
     check_output_files(*sim);
@@ -78,6 +80,7 @@ class SceneReader : private ElementReader {
     doc_.root().print(text, "  ");
     scene.text = text.str();
     scene.simulation = std::move(sim);
+    scene.warnings = warnings_;
     return scene;
   }
 
@@ -444,10 +447,7 @@ class SceneReader : private ElementReader {
     std::vector<int> owner(D * m.point_count(), -1);
     std::vector<char> held(D * m.point_count());
     for (std::size_t k = 0; k < m.boundaries.size(); ++k) {
-      const std::string type = boundary_nodes_[k].attribute("type").value();
-      if (type != "prescribed_displacement" && type != "prescribed_velocity" &&
-          type != "prescribed_displacement_field")
-        continue;
+      if (!is_prescribed_motion(boundary_nodes_[k].attribute("type").value())) continue;
       if (std::find(removed.begin(), removed.end(), m.boundary_names[k]) != removed.end()) continue;
       std::fill(held.begin(), held.end(), 0);
       m.boundaries[k]->mark_supported(m, held);
@@ -467,6 +467,42 @@ class SceneReader : private ElementReader {
         }
         owner[dof] = static_cast<int>(k);
       }
+    }
+  }
+
+  static bool is_prescribed_motion(const std::string& type) {
+    return type == "prescribed_displacement" || type == "prescribed_velocity" || type == "prescribed_displacement_field";
+  }
+
+  // A warning for each prescribed-motion layer that is thinner than the formulation
+  // needs where the body touches it (simulation/constraint_layer.hpp).
+  void check_layer_thickness(const Simulation& sim) {
+    const Model& m = sim.model;
+    const Size D = static_cast<Size>(m.dimension), N = m.point_count();
+    std::vector<char> free(N, 1), dofs(D * N);
+    std::vector<std::vector<char>> held;
+    for (std::size_t k = 0; k < m.boundaries.size(); ++k) {
+      held.emplace_back();
+      if (!is_prescribed_motion(boundary_nodes_[k].attribute("type").value())) continue;
+      std::fill(dofs.begin(), dofs.end(), 0);
+      m.boundaries[k]->mark_supported(m, dofs);
+      held.back().assign(N, 0);
+      for (Size dof = 0; dof < dofs.size(); ++dof)
+        if (dofs[dof]) held.back()[dof / D] = 1, free[dof / D] = 0;
+    }
+    for (std::size_t k = 0; k < held.size(); ++k) {
+      if (held[k].empty()) continue;
+      const ThinLayer layer = thin_layer_points(m, held[k], free);
+      if (!layer.is_thin()) continue;
+      const std::vector<Index>& thin = layer.points;
+      const Vec3 X = m.point_vector(m.reference_position, thin.front());
+      std::ostringstream w;
+      w << where(boundary_nodes_[k]).describe() << ": its layer is thinner than " << (m.on_bonds() ? 3 : 2)
+        << " horizons (" << (m.on_bonds() ? 3 : 2) * m.horizon << " m) next to the body: " << thin.size()
+        << " of the " << layer.reached << " points of it that the body reaches have families cut on the far side (the first at (" << X[0] << ", "
+        << X[1] << (D == 3 ? ", " + std::to_string(X[2]) : "") << ")); the reaction and the stress next to it are "
+        << "then wrong (23 % for a one-horizon layer, docs/theory.md 6.1)";
+      warnings_.push_back(w.str());
     }
   }
 
@@ -825,6 +861,7 @@ class SceneReader : private ElementReader {
   std::map<std::string, Region> regions_;
   std::vector<pugi::xml_node> output_nodes_;    // one per sim.outputs entry
   std::vector<pugi::xml_node> boundary_nodes_;  // one per model.boundaries entry
+  std::vector<std::string> warnings_;            // for Scene::warnings
   pugi::xml_node checkpoint_node_;
 };
 

@@ -32,6 +32,8 @@ struct Scene {
   std::string source;  // file name or label
   std::string text;    // the scene after overrides, as XML
   std::unique_ptr<Simulation> simulation;
+  // What `check` and `run` print before running: accepted, but probably not meant.
+  std::vector<std::string> warnings;
 };
 
 Scene build_scene_from_file(const std::filesystem::path& file, Registry& registry,
