@@ -36,6 +36,10 @@ TEST_CASE("a prescribed layer thinner than the formulation needs is reported, a 
                                 Catch::Contains("the first at (0.05, 0.05)"));
   CHECK_THAT(thin_point[1], Catch::Contains("the first at (0.05, 2.25)"));  // the top layer
   CHECK(warnings(0.6, false).empty());
+  // One row: the body points next to it are cut on the far side as well.
+  const auto one_row = warnings(0.1, false);
+  REQUIRE(one_row.size() == 2);
+  CHECK_THAT(one_row[0], Catch::Contains("20 of the 20 points"));
   // Irregular points (jitter 0.3 dx) leave family moments of a few per cent: no warning.
   const auto jittered = warnings(0.6, false, "0.3");
   INFO((jittered.empty() ? "" : jittered.front()));
