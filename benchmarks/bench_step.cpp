@@ -96,6 +96,8 @@ void bench(int D, int steps, int threads, const std::string& material, const std
   for (Size k = 0; k < m.velocity.size(); ++k) m.velocity[k] = 1e-3 * std::sin(0.37 * double(k));
   sim.integrator->initialize(m);
   const double dt = sim.time_step;
+  // As in a run without diagnostics: the point stress of bonds only when something is written.
+  m.defer_point_stress = true;
 
   const double t_step = time_per_call(steps, [&] { sim.integrator->step(m, dt); });
   const int reps = std::max(3, steps / 2);

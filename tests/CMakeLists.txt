@@ -69,6 +69,7 @@ periporo_test_suite(verification
 target_link_libraries(test_verification PRIVATE periporo_verification)
 periporo_test_suite(regression
   regression/test_determinism.cpp
+  regression/test_last_good_state.cpp
   regression/test_bad_input.cpp
   regression/test_checkpoint_damage.cpp
   regression/test_shear_bands.cpp

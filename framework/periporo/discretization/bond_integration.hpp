@@ -34,6 +34,7 @@ struct BondIntegration {
   std::vector<Mat3> deformation_gradient;           // F_q (plane strain: F33 = 1)
   std::vector<Mat3> previous_deformation_gradient;  // F_q at the start of the step
   std::vector<Mat3> piola_stress;                   // P_q
+  unsigned long kinematics_count = 0;  // times F and previous F were swapped (StepSnapshot)
   // -- per point --
   std::vector<double> family_volume;  // n_i = sum_j w_ij
   // -- scratch per pair, written by the force stage --

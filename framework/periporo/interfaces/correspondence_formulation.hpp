@@ -25,9 +25,12 @@ class CorrespondenceFormulation {
   virtual void bonds_changed(Model& /*m*/) const {}
   // F at every integration point from the current positions (the previous F kept).
   virtual void compute_kinematics(Model& m) const = 0;
-  // L from the stresses at the integration points; the point fields F and P (outputs)
-  // are brought up to date too.
+  // L from the stresses at the integration points.
   virtual void compute_force(Model& m) const = 0;
+  // The point stress P_i of the outputs where the material is evaluated elsewhere (on
+  // bonds: the family average of the bonds' P). Model::compute_internal_force calls it
+  // unless Model::defer_point_stress is set.
+  virtual void compute_point_stress(Model& /*m*/) const {}
 };
 
 }  // namespace periporo

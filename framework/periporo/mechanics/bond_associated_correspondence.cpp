@@ -48,4 +48,6 @@ void BondAssociatedCorrespondence::compute_force(Model& m) const {
   compute_bond_associated_force(m, volume_);
 }
 
+void BondAssociatedCorrespondence::compute_point_stress(Model& m) const { compute_family_average_stress(m); }
+
 }  // namespace periporo

@@ -23,6 +23,7 @@ class BondAssociatedCorrespondence : public CorrespondenceFormulation {
   void bonds_changed(Model& m) const override;
   void compute_kinematics(Model& m) const override;
   void compute_force(Model& m) const override;
+  void compute_point_stress(Model& m) const override;
 
  private:
   BondVolume volume_;

@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "periporo/base/parallel.hpp"
-#include "periporo/mechanics/force_state.hpp"
 #include "periporo/simulation/model.hpp"
 
 namespace periporo {
@@ -20,6 +19,16 @@ std::pair<Mat<D>, Mat<D>> conjugate_stresses(const Mat<D>& P, const BondKinemati
   return {phi * (P - work * k.bond.inverse().transpose()), phi * work * k.average.inverse().transpose()};
 }
 
+// The bond alone: with the bond's own volume the conjugate stress is P itself and only
+// the reference bond vector is needed, not the gradients.
+template <int D>
+BondKinematics<D> reference_bond(const Model& m, Size p) {
+  const auto& b = m.bond_integration;
+  BondKinematics<D> k;
+  k.xi = vec_at<D>(m.reference_position.data(), b.second[p]) - vec_at<D>(m.reference_position.data(), b.first[p]);
+  return k;
+}
+
 // A_p and t_p of every pair.
 template <int D>
 void pair_terms(Model& m, BondVolume volume) {
@@ -28,7 +37,7 @@ void pair_terms(Model& m, BondVolume volume) {
   b.pair_force.resize(b.pair_count() * D);
   parallel_for_chunks(b.pair_count(), [&](Size begin, Size end) {
     for (Size p = begin; p < end; ++p) {
-      const BondKinematics<D> k = bond_kinematics<D>(m, p);
+      const BondKinematics<D> k = volume == BondVolume::bond ? reference_bond<D>(m, p) : bond_kinematics<D>(m, p);
       const double xi2 = k.xi.squaredNorm();
       const Mat<D> transverse = Mat<D>::Identity() - k.xi * k.xi.transpose() / xi2;
       Mat<D> A = Mat<D>::Zero();
@@ -47,7 +56,7 @@ void pair_terms(Model& m, BondVolume volume) {
   });
 }
 
-// Q_i = S_i K_i^-1 / V_i into the bond operator, and the family-averaged P_i.
+// Q_i = S_i K_i^-1 / V_i into the bond operator.
 template <int D>
 void point_terms(Model& m) {
   auto& b = m.bond_integration;
@@ -55,34 +64,37 @@ void point_terms(Model& m) {
   parallel_for_chunks(m.point_count(), [&](Size begin, Size end) {
     for (Size i = begin; i < end; ++i) {
       Mat<D> S = Mat<D>::Zero();
-      Mat3 P = Mat3::Zero();
-      for (Size e = bonds.offset[i]; e < bonds.offset[i + 1]; ++e) {
+      for (Size e = bonds.offset[i]; e < bonds.offset[i + 1]; ++e)
         S.noalias() += mat_at<D>(b.pair_stress.data(), b.pair_of[e]);
-        P.noalias() += bonds.weight[e] * b.piola_stress[b.ip_of[e]];
-      }
       mat_at<D>(m.bond_operator.data(), i) =
           (0.5 / m.volume[i]) * S * mat_at<D>(m.shape_tensor_inverse.data(), i);
-      const double n = b.family_volume[i];
-      m.piola_stress[i] = n > 0 ? Mat3(P / n) : Mat3::Zero();
     }
   });
 }
 
-// L_i += sum of the direct pair forces of i's bonds / V_i.
+// L_i = sum_j w (Q_i + Q_j) xi + sum of the direct pair forces of i's bonds / V_i, in
+// one pass over i's bonds (gather form: bitwise the same for any number of threads).
 template <int D>
-void add_pair_forces(Model& m) {
+void force_density(Model& m) {
   const auto& b = m.bond_integration;
   const auto& bonds = m.bonds;
+  const double* X = m.reference_position.data();
+  const double* Q = m.bond_operator.data();
   parallel_for_chunks(m.point_count(), [&](Size begin, Size end) {
     for (Size i = begin; i < end; ++i) {
-      Vec<D> sum = Vec<D>::Zero();
+      const Vec<D> Xi = vec_at<D>(X, i);
+      Vec<D> operator_sum = Vec<D>::Zero(), xi_sum = Vec<D>::Zero(), direct = Vec<D>::Zero();
       for (Size e = bonds.offset[i]; e < bonds.offset[i + 1]; ++e) {
+        const Index j = bonds.neighbor[e];
+        const Vec<D> xi = bonds.weight[e] * (vec_at<D>(X, j) - Xi);
+        operator_sum.noalias() += mat_at<D>(Q, j) * xi;
+        xi_sum += xi;
         const Size p = b.pair_of[e];
         const Vec<D> t = vec_at<D>(b.pair_force.data(), p);
-        if (b.first[p] == i) sum += t;
-        else sum -= t;
+        if (b.first[p] == i) direct += t;
+        else direct -= t;
       }
-      vec_at<D>(m.force_density.data(), i) += sum / m.volume[i];
+      vec_at<D>(m.force_density.data(), i) = mat_at<D>(Q, i) * xi_sum + operator_sum + direct / m.volume[i];
     }
   });
 }
@@ -91,14 +103,27 @@ template <int D>
 void force(Model& m, BondVolume volume) {
   pair_terms<D>(m, volume);
   point_terms<D>(m);
-  compute_force_density(m);  // sum_j w (Q_i + Q_j) xi (no stabilisation here)
-  add_pair_forces<D>(m);
+  force_density<D>(m);
 }
 
 }  // namespace
 
 void compute_bond_associated_force(Model& m, BondVolume volume) {
   m.dimension == 2 ? force<2>(m, volume) : force<3>(m, volume);
+}
+
+void compute_family_average_stress(Model& m) {
+  const auto& b = m.bond_integration;
+  const auto& bonds = m.bonds;
+  parallel_for_chunks(m.point_count(), [&](Size begin, Size end) {
+    for (Size i = begin; i < end; ++i) {
+      Mat3 P = Mat3::Zero();
+      for (Size e = bonds.offset[i]; e < bonds.offset[i + 1]; ++e)
+        P.noalias() += bonds.weight[e] * b.piola_stress[b.ip_of[e]];
+      const double n = b.family_volume[i];
+      m.piola_stress[i] = n > 0 ? Mat3(P / n) : Mat3::Zero();
+    }
+  });
 }
 
 }  // namespace periporo

@@ -16,8 +16,10 @@ namespace periporo {
 
 class Model;
 
-// Writes model.force_density from the integration points' stresses, and the point
-// fields that outputs read: P_i, the family average sum_j w_ij P_ij / n_i.
+// Writes model.force_density from the integration points' stresses.
 void compute_bond_associated_force(Model& m, BondVolume volume);
+
+// The point stress that outputs read: P_i = sum_j w_ij P_ij / n_i, the family average.
+void compute_family_average_stress(Model& m);
 
 }  // namespace periporo

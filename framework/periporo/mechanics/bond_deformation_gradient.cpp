@@ -51,6 +51,7 @@ template <int D>
 void gradients(Model& m, BondVolume volume) {
   auto& b = m.bond_integration;
   std::swap(b.previous_deformation_gradient, b.deformation_gradient);
+  ++b.kinematics_count;
   const Size pairs = b.pair_count();
   std::atomic<Size> first_bad{pairs};
   parallel_for_chunks(pairs, [&](Size begin, Size end) {

@@ -128,7 +128,10 @@ void Model::compute_internal_force(double dt) {
   update_stress(dt);
   if (stabilization.yielding_factor < 1 && stabilization.coefficient > 0) update_stabilization_moduli();
   formulation->compute_force(*this);
+  if (!defer_point_stress) formulation->compute_point_stress(*this);
 }
+
+void Model::refresh_point_stress() { formulation->compute_point_stress(*this); }
 
 void Model::update_stress(double dt) {
   for (auto& mat : materials) {

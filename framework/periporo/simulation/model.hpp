@@ -76,6 +76,10 @@ class Model {
   // A point whose J or RMS principal stretch sqrt(|F|^2 / 3) leaves [1/b, b] stops the run
   // as unstable (b = deformation_bound; 0: only J <= 0 does). Set by the integrator.
   double deformation_bound = 0;
+  // Leave the point stress P_i of a formulation on bonds (a family average, for outputs
+  // only) to refresh_point_stress(): the Simulation sets it while it steps and refreshes
+  // before each write. Off by default: every force computation brings P_i up to date.
+  bool defer_point_stress = false;
   Stabilization stabilization;
   BondFailure bond_failure;
   Size broken_bonds = 0;       // bond directions broken so far
@@ -136,6 +140,8 @@ class Model {
 
   // F from the current positions, the stress update, and the internal force density L.
   void compute_internal_force(double dt);
+  // P_i from the integration points' stresses (see defer_point_stress).
+  void refresh_point_stress();
   // The stress update alone (every material on its own points), for F already computed.
   void update_stress(double dt);
   // G_i from the elastic value and the materials' yielding indicators (only when

@@ -22,6 +22,7 @@ void Simulation::write_due_outputs(bool final_step) {
     any = any || due[k];
   }
   if (!any) return;
+  model.refresh_point_stress();
   for (auto& d : diagnostics) d->update(model);
   for (std::size_t k = 0; k < outputs.size(); ++k)
     if (due[k]) outputs[k].output->write(model);
@@ -109,9 +110,23 @@ int Simulation::run(const std::filesystem::path& directory,
     }
     for (auto& o : outputs) o.output->resume(directory, model);
   }
-  const auto save = [&] { write_checkpoint(*this, control.scene_text, directory / checkpoint.file); };
+  // P_i on bonds is a family average for outputs alone: computed when something is
+  // written, unless a diagnostic reads it every step. Every exit leaves it up to date.
+  struct PointStress {
+    Model& m;
+    ~PointStress() {
+      m.defer_point_stress = false;
+      m.refresh_point_stress();
+    }
+  } point_stress{model};
+  model.defer_point_stress = diagnostics.empty();
+  const auto save = [&] {
+    model.refresh_point_stress();
+    write_checkpoint(*this, control.scene_text, directory / checkpoint.file);
+  };
   // On a failure the model holds its last good state: write it everywhere, then stop.
   const auto stop_with_last_good_state = [&](const RunError& e) {
+    model.refresh_point_stress();
     for (auto& d : diagnostics) d->update(model);
     for (auto& o : outputs) o.output->write(model);
     for (auto& o : outputs) o.output->close();

@@ -9,7 +9,7 @@
 
 namespace periporo {
 
-void StepSnapshot::save(const Model& m) {
+void StepSnapshot::save(Model& m) {
   displacement_ = m.displacement;
   velocity_ = m.velocity;
   acceleration_ = m.acceleration;
@@ -29,12 +29,18 @@ void StepSnapshot::save(const Model& m) {
     detached_ = m.detached;
     broken_bonds_ = m.broken_bonds;
   }
+  if (m.on_bonds()) {
+    auto& b = m.bond_integration;
+    std::swap(bond_piola_stress_, b.piola_stress);
+    b.piola_stress.resize(bond_piola_stress_.size());  // allocates on the first step only
+    bond_kinematics_count_ = b.kinematics_count;
+  }
   energy_ = m.energy;
   time_ = m.time;
   step_ = m.step;
 }
 
-void StepSnapshot::restore(Model& m) const {
+void StepSnapshot::restore(Model& m) {
   m.displacement = displacement_;
   m.velocity = velocity_;
   m.acceleration = acceleration_;
@@ -52,6 +58,14 @@ void StepSnapshot::restore(Model& m) const {
     m.elastic_stabilization_modulus = elastic_stabilization_modulus_;
     m.detached = detached_;
     m.broken_bonds = broken_bonds_;
+  }
+  if (m.on_bonds()) {
+    auto& b = m.bond_integration;
+    std::swap(bond_piola_stress_, b.piola_stress);
+    if (b.kinematics_count != bond_kinematics_count_) {
+      std::swap(b.previous_deformation_gradient, b.deformation_gradient);
+      b.kinematics_count = bond_kinematics_count_;
+    }
   }
   m.energy = energy_;
   m.time = time_;

@@ -1,6 +1,11 @@
 // The state of a model at the start of a step, kept so that a step that fails
 // (inverted point, non-finite value, velocity beyond its bound) can be undone and the
-// run can stop with its last good state. Copies every array a step writes.
+// run can stop with its last good state. Copies every array a step writes at the
+// points; the integration points of bonds (many more) are kept without copies: the
+// step's stress update overwrites every bond P, so the snapshot takes the model's P
+// buffer and gives it a spare one, and the kinematics swaps the current and previous
+// bond F, which a restore swaps back (the previous bond F, which the next step replaces
+// before reading it, is not kept).
 #pragma once
 
 #include <vector>
@@ -11,8 +16,8 @@ namespace periporo {
 
 class StepSnapshot {
  public:
-  void save(const Model& m);
-  void restore(Model& m) const;
+  void save(Model& m);
+  void restore(Model& m);
   const std::vector<double>& displacement() const { return displacement_; }
   const std::vector<double>& acceleration() const { return acceleration_; }
 
@@ -23,6 +28,8 @@ class StepSnapshot {
   std::vector<double> bond_weight_, shape_tensor_inverse_;  // only with bond failure
   std::vector<double> stabilization_modulus_, elastic_stabilization_modulus_;
   std::vector<char> detached_;
+  std::vector<Mat3> bond_piola_stress_;  // the model's buffer of the step's start
+  unsigned long bond_kinematics_count_ = 0;
   Size broken_bonds_ = 0;
   EnergyLedger energy_;
   double time_ = 0;

@@ -1,0 +1,96 @@
+// A run that goes unstable stops with its last good state: the model (and so the outputs
+// and the checkpoint written from it) must then equal, bit for bit, a run that simply
+// ended at that step. On bonds this includes every integration point's F, previous F
+// and P, and the point stresses averaged from them.
+#include <catch2/catch.hpp>
+
+#include <sstream>
+
+#include "periporo/interfaces/integrator.hpp"
+
+#include "periporo/base/error.hpp"
+#include "periporo/base/temporary_directory.hpp"
+#include "periporo/simulation/model.hpp"
+#include "periporo/simulation/simulation.hpp"
+#include "scene_fixture.hpp"
+
+using namespace periporo;
+
+namespace {
+const char* kLoading =
+    "<regions><region name=\"bottom\"><box lower=\"-1 -1\" upper=\"3 0.3\"/></region></regions>\n"
+    "<boundary_conditions>"
+    "<boundary type=\"prescribed_displacement\" region=\"bottom\" component=\"y\" value=\"0\"/>"
+    "<boundary type=\"body_force\" region=\"all\" acceleration=\"0.3 -9.81\"/>"
+    "</boundary_conditions>\n";
+
+struct Fields {
+  std::vector<double> point;  // u, v, material states
+  std::vector<Mat3> F, F_previous, P, point_P;
+};
+
+Fields fields_of(const Model& m) {
+  Fields f;
+  f.point = m.displacement;
+  f.point.insert(f.point.end(), m.velocity.begin(), m.velocity.end());
+  for (const auto& mat : m.materials) f.point.insert(f.point.end(), mat.state.begin(), mat.state.end());
+  f.F = m.bond_integration.deformation_gradient;
+  f.F_previous = m.bond_integration.previous_deformation_gradient;
+  f.P = m.bond_integration.piola_stress;
+  f.point_P = m.piola_stress;
+  return f;
+}
+
+// A bond-associated block with a fixed time step.
+std::string exactly(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+Scene scene(testing::Environment& env, double end_time, double dt) {
+  return env.build(testing::block_scene(
+      2, {{"spacing", "0.05"}, {"correspondence", "type=\"bond_associated\""}, {"time_step", exactly(dt)},
+          {"end_time", exactly(end_time)}},
+      kLoading));
+}
+}  // namespace
+
+TEST_CASE("an unstable bond-associated run keeps exactly the state of its last good step") {
+  testing::Environment env;
+  Scene probe = env.build(testing::block_scene(
+      2, {{"spacing", "0.05"}, {"correspondence", "type=\"bond_associated\""}, {"end_time", "1"}}, kLoading));
+  const double unstable = 3 * probe.simulation->time_step;
+  Scene failing = scene(env, 10, unstable);
+  const TemporaryDirectory first("periporo_last_good");
+  long last_good = -1;
+  try {
+    failing.simulation->run(first.path());
+  } catch (const RunError&) {
+    last_good = failing.simulation->model.step;
+  }
+  REQUIRE(last_good > 0);
+  INFO("unstable after step " << last_good);
+  // The same scene stepped by hand to the last good step (a run to that end time would
+  // shorten its last step by round-off to land on it).
+  Scene clean = scene(env, 10, unstable);
+  Simulation& sim = *clean.simulation;
+  sim.integrator->initialize(sim.model);
+  for (long n = 0; n < last_good; ++n) sim.integrator->step(sim.model, unstable);
+  const Fields a = fields_of(failing.simulation->model), b = fields_of(clean.simulation->model);
+  double worst = 0;
+  for (std::size_t q = 0; q < a.F.size(); ++q) worst = std::max(worst, (a.F[q] - b.F[q]).norm());
+  double worst_prev = 0;
+  for (std::size_t q = 0; q < a.F.size(); ++q) worst_prev = std::max(worst_prev, (a.F_previous[q] - b.F[q]).norm());
+  double worst_point = 0;
+  std::size_t where = 0;
+  for (std::size_t q = 0; q < a.point.size(); ++q)
+    if (std::abs(a.point[q] - b.point[q]) > worst_point) worst_point = std::abs(a.point[q] - b.point[q]), where = q;
+  INFO("point fields differ by " << worst_point << " at entry " << where << " of " << a.point.size() << " (u, v: "
+                                 << 2 * failing.simulation->model.point_count() << " each)");
+  INFO("F differs by " << worst << ", previous F of the failed run from the clean F by " << worst_prev);
+  CHECK(a.point == b.point);
+  CHECK(a.F == b.F);
+  CHECK(a.P == b.P);
+  CHECK(a.point_P == b.point_P);
+}
