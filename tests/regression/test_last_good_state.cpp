@@ -4,6 +4,9 @@
 // and P, and the point stresses averaged from them.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "periporo/interfaces/integrator.hpp"
@@ -93,4 +96,42 @@ TEST_CASE("an unstable bond-associated run keeps exactly the state of its last g
   CHECK(a.F == b.F);
   CHECK(a.P == b.P);
   CHECK(a.point_P == b.point_P);
+}
+
+TEST_CASE("on bonds the point stress that outputs write is the family average of that step") {
+  // While it steps the run leaves P_i (an average for outputs alone) until it writes.
+  testing::Environment env;
+  Scene s = env.build(testing::block_scene(
+      2, {{"spacing", "0.05"}, {"correspondence", "type=\"bond_associated\""}, {"end_time", "0.01"}},
+      std::string(kLoading) + "<outputs><output type=\"point_table\" fields=\"stress\" every_steps=\"7\"/></outputs>\n"));
+  const TemporaryDirectory dir("periporo_point_stress");
+  s.simulation->run(dir.path());
+  const Model& m = s.simulation->model;
+  REQUIRE(m.step > 7);
+  // The last table, written at the final step, against the model's stress after the run.
+  std::vector<std::filesystem::path> tables;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path() / "points")) tables.push_back(e.path());
+  std::sort(tables.begin(), tables.end());
+  REQUIRE(tables.size() >= 2);
+  std::ifstream in(tables.back());
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> names;
+  std::stringstream columns(header);
+  for (std::string c; std::getline(columns, c, ',');) names.push_back(c);
+  const auto column = std::find(names.begin(), names.end(), "stress_yy") - names.begin();
+  REQUIRE(column < static_cast<long>(names.size()));
+  double worst = 0, scale = 0;
+  for (Size i = 0; std::getline(in, line); ++i) {
+    std::stringstream row(line);
+    std::string value;
+    for (long c = 0; c <= column; ++c) std::getline(row, value, ',');
+    const Mat3& F = m.deformation_gradient[i];
+    const double expected = (m.piola_stress[i] * F.transpose() / F.determinant())(1, 1);
+    worst = std::max(worst, std::abs(std::stod(value) - expected));
+    scale = std::max(scale, std::abs(expected));
+  }
+  INFO("largest difference " << worst << " Pa of stresses up to " << scale << " Pa");
+  CHECK(scale > 0);
+  CHECK(worst <= 1e-12 * scale);
 }

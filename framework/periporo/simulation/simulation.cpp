@@ -22,7 +22,7 @@ void Simulation::write_due_outputs(bool final_step) {
     any = any || due[k];
   }
   if (!any) return;
-  model.refresh_point_stress();
+  model.refresh_point_stress();  // the outputs read P_i
   for (auto& d : diagnostics) d->update(model);
   for (std::size_t k = 0; k < outputs.size(); ++k)
     if (due[k]) outputs[k].output->write(model);
