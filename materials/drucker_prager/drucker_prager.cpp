@@ -24,7 +24,11 @@ PERIPORO_MULTIVERSION void update_batch(const StressUpdate& batch, const Paramet
     trial = 0.5 * (trial + trial.transpose());
     const hencky::Principal pr = hencky::decompose(trial);
     const ReturnResult r = return_map(pr.log_strain, s[zeta], p);
-    store_be(hencky::assemble((2.0 * r.elastic_log_strain).array().exp().matrix(), pr.axes), s);
+    // An elastic step keeps the trial b^e as it is (no exponentials: most integration
+    // points of a run, and most bonds, are elastic).
+    store_be(r.kind == Return::elastic ? trial
+                                       : hencky::assemble((2.0 * r.elastic_log_strain).array().exp().matrix(), pr.axes),
+             s);
     s[zeta] += r.plastic_multiplier;
     s[volumetric] += r.plastic_volumetric;
     s[yielded] = r.kind == Return::elastic ? 0.0 : 1.0;
