@@ -50,6 +50,7 @@ periporo_test_suite(verification
   verification/test_initial_stress.cpp
   verification/test_expression_fields.cpp
   verification/test_constraint_layer.cpp
+  verification/test_zero_energy_growth.cpp
   verification/test_energy_ledger.cpp
   verification/test_bond_associated.cpp
   verification/test_quadratic_patch.cpp
