@@ -49,10 +49,14 @@ double best_ns_per_point(const ConstitutiveModel& model, bool plane, double stra
     model.update_stress(batch);
     best = std::min(best, std::chrono::duration<double>(Clock::now() - start).count());
   }
-  // Plastic if the yielded flag (last state slot of drucker_prager) was set for most points.
-  Size yielded = 0;
-  if (stride == 9)
-    for (Size i = 0; i < n; ++i) yielded += state[i * stride + 8] == 1.0;
+  // Plastic if drucker_prager's yielded flag (found by name in its state layout) was set
+  // for most points.
+  Size yielded = 0, offset = 0;
+  for (const auto& v : model.state_layout()) {
+    if (v.name == "yielded")
+      for (Size i = 0; i < n; ++i) yielded += state[i * stride + offset] == 1.0;
+    offset += static_cast<Size>(v.components);
+  }
   plastic = yielded > n / 2;
   return 1e9 * best / double(n);
 }
