@@ -22,15 +22,31 @@ const std::string kRotation =
     "<boundary_conditions><boundary type=\"prescribed_displacement_field\" region=\"all\" "
     "ux=\"x * (cos(0.8 * t) - 1) - y * sin(0.8 * t)\" uy=\"x * sin(0.8 * t) + y * (cos(0.8 * t) - 1)\"/>"
     "</boundary_conditions>\n";
+
+// The fixture's block with `extra`, run to its end time.
+Scene run_block(testing::Environment& env, const std::string& end_time, const std::string& extra) {
+  Scene scene = env.build(testing::block_scene(2, {{"end_time", end_time}, {"stabilization", "0.5"}}, extra));
+  const TemporaryDirectory scratch("periporo_fields");
+  scene.simulation->run(scratch.path());
+  return scene;
+}
+
+// The message of the input error that the block with `extra` gives, or "accepted".
+std::string refusal(const std::string& extra) {
+  testing::Environment env;
+  try {
+    env.build(testing::block_scene(2, {}, extra));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
 }  // namespace
 
 TEST_CASE("a prescribed displacement field moves every point as written, with its exact velocity and acceleration") {
   testing::Environment env;
-  Scene scene = env.build(testing::block_scene(2, {{"end_time", "1.3"}, {"stabilization", "0.5"}}, kRotation));
-  Simulation& sim = *scene.simulation;
-  Model& m = sim.model;
-  const TemporaryDirectory scratch("periporo_field_bc");
-  sim.run(scratch.path());
+  Scene scene = run_block(env, "1.3", kRotation);
+  Model& m = scene.simulation->model;
   REQUIRE(m.time == Approx(1.3).epsilon(1e-14));
   const double c = std::cos(kOmega * m.time), s = std::sin(kOmega * m.time);
   double worst_u = 0, worst_v = 0, worst_a = 0, worst_stress = 0;
@@ -61,24 +77,17 @@ TEST_CASE("a prescribed displacement field moves every point as written, with it
 }
 
 TEST_CASE("a displacement field is refused where it cannot be evaluated, naming the component and the point") {
-  testing::Environment env;
-  const auto refusal = [&](const std::string& attributes) {
-    try {
-      env.build(testing::block_scene(
-          2, {}, "<boundary_conditions><boundary type=\"prescribed_displacement_field\" region=\"all\" " + attributes +
-                     "/></boundary_conditions>\n"));
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
+  const auto field = [](const std::string& attributes) {
+    return refusal("<boundary_conditions><boundary type=\"prescribed_displacement_field\" region=\"all\" " +
+                   attributes + "/></boundary_conditions>\n");
   };
-  CHECK_THAT(refusal("ux=\"sqrt(x - 1) * t\""), Catch::Contains("ux") && Catch::Contains("sqrt is not defined there") &&
+  CHECK_THAT(field("ux=\"sqrt(x - 1) * t\""), Catch::Contains("ux") && Catch::Contains("sqrt is not defined there") &&
                                                    Catch::Contains("point 0"));
-  CHECK_THAT(refusal("uz=\"t\""), Catch::Contains("no z component"));
-  CHECK_THAT(refusal("ux=\"z * t\""), Catch::Contains("unknown name 'z'"));
-  CHECK_THAT(refusal(""), Catch::Contains("needs at least one of ux, uy"));
+  CHECK_THAT(field("uz=\"t\""), Catch::Contains("no z component"));
+  CHECK_THAT(field("ux=\"z * t\""), Catch::Contains("unknown name 'z'"));
+  CHECK_THAT(field(""), Catch::Contains("needs at least one of ux, uy"));
   // Two motions of one component: the existing conflict check covers the field too.
-  CHECK_THAT(refusal("ux=\"t\"/><boundary type=\"prescribed_displacement\" region=\"all\" component=\"x\" value=\"0\""),
+  CHECK_THAT(field("ux=\"t\"/><boundary type=\"prescribed_displacement\" region=\"all\" component=\"x\" value=\"0\""),
              Catch::Contains("prescribes differently"));
 }
 
@@ -90,11 +99,8 @@ TEST_CASE("an initial velocity field starts a free block in rigid motion, after 
       "<stages><stage name=\"rest\"><integrator type=\"explicit_newmark\" end_time=\"0.05\" damping=\"adaptive\"/>"
       "</stage></stages>\n";
   testing::Environment env;
-  Scene scene = env.build(testing::block_scene(2, {{"end_time", "0.5"}, {"stabilization", "0.5"}}, extra));
-  Simulation& sim = *scene.simulation;
-  Model& m = sim.model;
-  const TemporaryDirectory scratch("periporo_initial_velocity");
-  sim.run(scratch.path());
+  Scene scene = run_block(env, "0.5", extra);
+  Model& m = scene.simulation->model;
   double mass = 0;
   Vec3 momentum = Vec3::Zero(), centroid = Vec3::Zero();
   for (Size i = 0; i < m.point_count(); ++i) {
@@ -150,15 +156,6 @@ TEST_CASE("an initial stress field is held exactly at F = 1 by every built-in ma
 }
 
 TEST_CASE("initial fields are refused where they overlap, name a missing component or do not belong") {
-  testing::Environment env;
-  const auto refusal = [&](const std::string& extra) {
-    try {
-      env.build(testing::block_scene(2, {}, extra));
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
   CHECK(refusal("<initial_velocity vx=\"y\"/>\n") == "accepted");
   CHECK_THAT(refusal("<initial_velocity vx=\"1\"/>\n<initial_velocity vy=\"1\"/>\n"),
              Catch::Contains("test.xml:11: <initial_velocity>") && Catch::Contains("overlaps the <initial_velocity> at line 10"));

@@ -186,20 +186,22 @@ Expression Expression::parse(const std::string& text, const std::map<std::string
   return e;
 }
 
+int Expression::add_node(Node n) {
+  nodes_.push_back(std::move(n));
+  return static_cast<int>(nodes_.size()) - 1;
+}
+
 int Expression::constant(double v) {
   Node n;
-  n.op = Op::constant;
   n.value = v;
-  nodes_.push_back(n);
-  return static_cast<int>(nodes_.size()) - 1;
+  return add_node(n);
 }
 
 int Expression::variable(int k) {
   Node n;
   n.op = Op::variable;
   n.variable = k;
-  nodes_.push_back(n);
-  return static_cast<int>(nodes_.size()) - 1;
+  return add_node(n);
 }
 
 int Expression::apply(Op op, std::vector<int> children, std::size_t position) {
@@ -216,8 +218,7 @@ int Expression::apply(Op op, std::vector<int> children, std::size_t position) {
   n.position = position;
   const bool folds = std::all_of(n.children.begin(), n.children.end(),
                                  [&](int k) { return node(k).op == Op::constant; });
-  nodes_.push_back(n);
-  const int index = static_cast<int>(nodes_.size()) - 1;
+  const int index = add_node(std::move(n));
   if (!folds) return index;
   const double v = evaluate_node(index, nullptr);
   nodes_.pop_back();

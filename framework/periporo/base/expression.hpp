@@ -70,6 +70,7 @@ class Expression {
   int root() const { return root_; }
 
  private:
+  int add_node(Node n);
   double evaluate_node(int k, const double* values) const;
   [[noreturn]] void fail(const Node& n, const std::string& what) const;
 
