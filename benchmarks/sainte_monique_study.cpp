@@ -1,9 +1,11 @@
-// The paper's example 2 (examples/sainte_monique/sainte_monique.xml) in the
-// configurations of docs/examples/sainte_monique.md: the two cohesions, two
-// resolutions, the stabilisation choices, bond failure with contact, the paper's fixed
-// time step. Each run writes its outputs (VTK, point tables, landslide measures) to
-// OUT/NAME and prints one table row: points, steps, time step, wall time (stage and
-// total), retrogression, run-out, collapses, horsts.
+// The paper's example 2 (examples/sainte_monique/sainte_monique.xml) over the choices
+// the paper leaves open (docs/examples/sainte_monique.md, issue 15): the softening rate,
+// the residual strength, the soil below the toe, a weak (low-friction) base, the
+// resolution, bond failure with contact, the formulation (bond-associated as shipped,
+// or the point formulation with its penalty), the time step. Each run writes its
+// outputs (VTK, point tables, landslide measures) to OUT/NAME and prints one table row:
+// points, steps, time step, wall time (stage and total), retrogression, run-out,
+// collapses, horsts on the last profile; a run that goes unstable says when and why.
 //
 // usage: sainte_monique_study [--out DIR] [--threads N] NAME...   (no NAME: list them)
 #include <tbb/global_control.h>
@@ -37,29 +39,34 @@ struct Configuration {
 };
 
 const std::vector<Configuration>& configurations() {
+  // The shipped scene is bond-associated; "point" runs swap in the point formulation
+  // with the split penalty C_s = 0.5 (the stage-1 scene) and its 0.8 safety factor.
+  const std::vector<std::string> point = {"parameters.safety=0.8"};
+  const auto with = [](std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+  };
   static const std::vector<Configuration> list = {
-      {"case2", "c0 = 35 kPa, dx = 0.75 m (the scene as it is)", {}},
-      {"case1", "c0 = 30 kPa, dx = 0.75 m", {"parameters.c0=30e3"}},
-      {"case2_dx1.5", "c0 = 35 kPa, dx = 1.5 m", {"parameters.dx=1.5"}},
-      {"case1_dx1.5", "c0 = 30 kPa, dx = 1.5 m", {"parameters.dx=1.5", "parameters.c0=30e3"}},
-      {"case2_failure", "case 2 with bond failure (s_c = 0.05) and short-range contact", {}, 0.05},
-      {"case2_failure_0.02", "case 2 with bond failure (s_c = 0.02) and short-range contact", {}, 0.02},
-      {"shear_failure", "C_s = 0.1 shear modulus with bond failure (s_c = 0.05) and contact, 38 s",
-       {"parameters.stabilization=0.1", "stabilization.modulus=shear"}, 0.05},
-      {"stab_shear_0.1_38", "C_s = 0.1 shear modulus, 38 s", {"parameters.stabilization=0.1", "stabilization.modulus=shear"}},
-      {"case2_paper_dt", "case 2 with the paper's dt = 1e-4 s, first 3.8 s", {"integrator.time_step=1e-4",
-                                                                             "integrator.end_time=3.8"}},
-      {"stab_elastic_0.5", "case 2, C_s = 0.5 elastic modulus, 11 s",
-       {"stabilization.modulus=elastic", "integrator.end_time=11"}},
-      {"stab_split_0.1", "case 2, C_s = 0.1 split modulus, 11 s",
-       {"parameters.stabilization=0.1", "integrator.end_time=11"}},
-      {"stab_shear_0.1", "case 2, C_s = 0.1 shear modulus, 11 s",
-       {"parameters.stabilization=0.1", "stabilization.modulus=shear", "integrator.end_time=11"}},
-      {"stab_shear_1", "case 2, C_s = 1 shear modulus, 11 s",
-       {"parameters.stabilization=1", "stabilization.modulus=shear", "integrator.end_time=11"}},
-      {"stab_shear_3", "case 2, C_s = 3 shear modulus, 11 s",
-       {"parameters.stabilization=3", "stabilization.modulus=shear", "integrator.end_time=11"}},
-      {"weak_25", "c0 = 25 kPa (the weakest admissible with K0 = 0.5), dx = 0.75 m", {"parameters.c0=25e3"}},
+      {"paper", "the paper's values as stated (h = -1 kPa), bond-associated, dx = 0.75 m", {}},
+      {"h-0.1", "h = -0.1 MPa", {"parameters.h=-1e5"}},
+      {"h-0.3", "h = -0.3 MPa", {"parameters.h=-3e5"}},
+      {"h-0.5", "h = -0.5 MPa (near the uniqueness bound -3G/a2 = -579 kPa)", {"parameters.h=-5e5"}},
+      {"h-0.3_cr3", "h = -0.3 MPa, c_r = 3 kPa (near remoulded)", {"parameters.h=-3e5", "parameters.cr=3e3"}},
+      {"h-0.3_base5", "h = -0.3 MPa, 5 m of soil below the toe", {"parameters.h=-3e5", "parameters.below_toe=5"}},
+      {"h-0.3_base10", "h = -0.3 MPa, 10 m of soil below the toe", {"parameters.h=-3e5", "parameters.below_toe=10"}},
+      {"h-0.3_dx1", "h = -0.3 MPa, dx = 1 m", {"parameters.h=-3e5", "parameters.dx=1"}},
+      {"h-0.3_dx0.5", "h = -0.3 MPa, dx = 0.5 m", {"parameters.h=-3e5", "parameters.dx=0.5"}},
+      {"weak_base", "a weak layer at the toe level: base friction 0.04 (mu sigma_v = 10 kPa = c_r under the plateau)",
+       {"parameters.mu=0.04"}},
+      {"weak_base_h-0.3", "weak base (mu = 0.04) and h = -0.3 MPa", {"parameters.mu=0.04", "parameters.h=-3e5"}},
+      {"h-0.3_failure", "h = -0.3 MPa with bond failure (s_c = 0.5) and short-range contact", {"parameters.h=-3e5"}, 0.5},
+      {"h-0.3_dt0.8", "h = -0.3 MPa with the default safety factor 0.8", {"parameters.h=-3e5", "parameters.safety=0.8"}},
+      {"point", "point formulation, split C_s = 0.5 (the stage-1 scene), h = -1 kPa", point},
+      {"point_h-0.3", "point formulation, split C_s = 0.5, h = -0.3 MPa", with(point, {"parameters.h=-3e5"})},
+      {"case1", "c0 = 30 kPa (the paper's case 1), h = -1 kPa", {"parameters.c0=30e3"}},
+      {"case1_h-0.3", "c0 = 30 kPa, h = -0.3 MPa", {"parameters.c0=30e3", "parameters.h=-3e5"}},
+      {"paper_dt", "the paper's values with its dt = 1e-4 s, first 3.8 s",
+       {"integrator.time_step=1e-4", "integrator.end_time=3.8"}},
   };
   return list;
 }
@@ -69,6 +76,10 @@ std::string scene_text(const Configuration& c) {
   std::stringstream s;
   s << in.rdbuf();
   std::string xml = s.str();
+  if (c.name.rfind("point", 0) == 0) {
+    const std::string bond = "<correspondence type=\"bond_associated\"/>";
+    xml.replace(xml.find(bond), bond.size(), "<stabilization coefficient=\"0.5\" modulus=\"split\"/>");
+  }
   if (c.critical_stretch > 0) {
     const auto stab = xml.find("  <materials>");
     xml.insert(stab, "  <bond_failure critical_stretch=\"" + std::to_string(c.critical_stretch) + "\"/>\n");

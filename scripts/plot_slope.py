@@ -4,6 +4,11 @@ the kinetic energy with the detected collapses and the retrogression / run-out
 histories, and the point fields at the snapshot times in the deformed configuration.
 
 usage: plot_slope.py RUN_FOLDER [--out PREFIX] [--window X0 X1] [--title TEXT]
+                     [--field RETROGRESSION RUN_OUT]
+
+--field marks the field's extent on the profiles: the back scarp RETROGRESSION m behind
+the initial crest and the front RUN_OUT m beyond the initial front (default: the 1994
+Sainte-Monique spread, about 100 m and 50 m; "0 0" leaves them out).
 
 Reads surface_profiles.csv, landslide.csv, landslide_summary.txt and the point_table
 snapshots (points_index.csv, points/*.csv) that the scene writes. Writes
@@ -35,7 +40,7 @@ def summary_values(folder):
     return crest, front, collapses
 
 
-def plot_profiles(folder, prefix, window, title):
+def plot_profiles(folder, prefix, window, title, field=None):
     data = rows(folder / "surface_profiles.csv")
     times = sorted({float(r["time"]) for r in data})
     fig, ax = plt.subplots(figsize=(11, 3.6))
@@ -43,6 +48,10 @@ def plot_profiles(folder, prefix, window, title):
         pts = [(float(r["x"]), float(r["height"])) for r in data if float(r["time"]) == t]
         pts = [p for p in pts if window[0] <= p[0] <= window[1]]
         ax.plot([p[0] for p in pts], [p[1] for p in pts], label=f"t = {t:.3g} s", lw=1.2)
+    if field:
+        for x, what in ((field[0], "field back scarp"), (field[1], "field front")):
+            ax.axvline(x, color="grey", ls="--", lw=0.8)
+            ax.text(x, ax.get_ylim()[0], " " + what, fontsize=7, va="bottom", color="grey")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("ground surface (m)")
     ax.set_xlim(*window)
@@ -122,11 +131,13 @@ def main():
     ap.add_argument("--out")
     ap.add_argument("--window", nargs=2, type=float)
     ap.add_argument("--title", default="slope")
+    ap.add_argument("--field", nargs=2, type=float, default=(100.0, 50.0))
     args = ap.parse_args()
     prefix = args.out or str(args.folder / "slope")
     crest, front, collapses = summary_values(args.folder)
-    window = args.window or (crest - 100, front + 50)
-    plot_profiles(args.folder, prefix, window, args.title)
+    field = (crest - args.field[0], front + args.field[1]) if any(args.field) else None
+    window = args.window or (crest - max(100, 1.2 * args.field[0]), front + max(50, 1.2 * args.field[1]))
+    plot_profiles(args.folder, prefix, window, args.title, field)
     plot_history(args.folder, prefix, args.title, collapses)
     plot_fields(args.folder, prefix, window, args.title)
 

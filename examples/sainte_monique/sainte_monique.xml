@@ -27,29 +27,33 @@
     with the water table at the ground surface, so sigma_h = K0 sigma_v' + u;
   - Tresca-like cone: a1 = 0, a2 = sqrt(3) (the plane-strain match for phi = 0);
   - the retaining force: during an equilibration stage under gravity the points
-    within one spacing of the slope face (and of the eroded face) are held fixed; the
-    force of that support is the retaining force, and the event at t = 0 removes it;
+    within 3 horizons of the slope face (and of the eroded face, and of the plateau
+    next to the crest) are held fixed; the force of that support is the retaining
+    force, and the event at t = 0 removes it. 3 horizons: the bond-associated
+    formulation needs that much for a support's reaction (docs/theory.md 6.1); the
+    left roller is as thick;
   - equilibration: 10 s with adaptive (critical) damping of the slowest mode, checked
-    for equilibrium; not re-referenced (re-referencing drops the stabilisation force
-    of the equilibrated state and the whole layer then bounces by ~0.3 m, see the docs
-    page), so displacements include the equilibration settlement and the landslide
-    measures count them from t = 0;
-  - the base: kinematic Coulomb contact with a rigid plane (mu = 0.3), soil can slide
-    and lift off; left side: roller (u_x = 0) on the first column of points;
-  - time step: automatic (0.8 x the estimate that includes the stabilisation
-    stiffness); the paper's 1e-4 s with set integrator.time_step=1e-4;
-  - stabilisation: C_s = 0.5 with the split modulus (the shear modulus on the whole
-    non-affine part z, the elastic one on its bond-parallel part). At nu = 0.495 the
-    elastic penalty is 100x the shear stiffness and locks the slide; the shear-only
-    penalty leaves pressure checkerboards (76 % error in the equilibrated stress at
-    C_s = 0.1); split 0.5 gives the geostatic state to 0.25 % (the docs page has the
-    whole trade-off, which decides how far the slope fails);
+    for equilibrium; not re-referenced, so displacements include the equilibration
+    settlement and the landslide measures count them from t = 0;
+  - the base: kinematic Coulomb contact with a rigid plane (mu = 0.3, the paper's),
+    soil can slide and lift off; mu = 0.04 (set parameters.mu=0.04) stands for a weak
+    layer at the toe level, mu sigma_v = c_r under the plateau; left side: roller;
+  - formulation: bond-associated correspondence (one F, stress and material state per
+    bond, no zero-energy penalty: the point formulation's elastic penalty locked the
+    slide, docs/examples/sainte_monique.md has both);
+  - time step: automatic, 0.4 x the estimate (the estimate is taken in the reference
+    configuration; the softened, large-deformation variants went unstable at 0.8);
+    the paper's 1e-4 s with set integrator.time_step=1e-4;
+  - softening: the paper's h = -1 kPa per unit equivalent plastic shear strain (35 to
+    10 kPa over a strain of 25, practically none); the study tries -0.1 to -0.5 MPa
+    (set parameters.h=-3e5); -3G/a2 = -579 kPa is the steepest the local return map
+    admits at E = 1 MPa;
   - no bond failure and no contact by default: the runs with both are in the docs page
     (add <bond_failure critical_stretch=".."/> and a short_range_contact boundary).
 -->
 <periporo dimension="2" title="paper example 2: Sainte-Monique retrogressive slope failure">
   <parameters dx="0.75" H="17" angle="24" plateau="335" erosion="3" below_toe="0" front="60"
-              c0="35e3" stabilization="0.5" equilibration="10"
+              c0="35e3" cr="1e4" h="-1e3" mu="0.3" equilibration="10" safety="0.4"
               crest="plateau" face_foot="plateau + (H - erosion) / tan(angle*deg)"
               front_end="face_foot + front"
               top="ceil((below_toe + H) / dx - 0.5) * dx"
@@ -58,12 +62,12 @@
 
   <discretization spacing="${dx}" horizon_ratio="3.015" partial_volume="linear"/>
   <influence type="constant"/>
-  <stabilization coefficient="${stabilization}" modulus="split"/>
+  <correspondence type="bond_associated"/>
 
   <materials>
     <material name="clay" type="drucker_prager" density="1480"
               youngs_modulus="1e6" poisson_ratio="0.495"
-              cohesion="${c0}" residual_cohesion="1e4" softening_modulus="-1e3"
+              cohesion="${c0}" residual_cohesion="${cr}" softening_modulus="${h}"
               a1="0" a2="${sqrt(3)}" a3="0"/>
   </materials>
 
@@ -75,10 +79,10 @@
   </bodies>
 
   <regions>
-    <region name="left_side"><box lower="-1 -1" upper="${dx} ${below_toe + H + 1}"/></region>
+    <region name="left_side"><box lower="-1 -1" upper="${3 * 3.015 * dx} ${below_toe + H + 1}"/></region>
     <region name="slope_face">
-      <strip points="${crest} ${below_toe + H}  ${face_foot} ${below_toe + erosion}  ${face_foot} ${below_toe}"
-             width="${2.02 * dx}"/>
+      <strip points="${crest - 3 * 3.015 * dx} ${below_toe + H}  ${crest} ${below_toe + H}  ${face_foot} ${below_toe + erosion}  ${face_foot} ${below_toe}"
+             width="${3 * 3.015 * dx}"/>
     </region>
   </regions>
 
@@ -92,12 +96,12 @@
     </stage>
   </stages>
 
-  <integrator type="explicit_newmark" end_time="38" damping="none" max_speed="100"/>
+  <integrator type="explicit_newmark" end_time="38" damping="none" max_speed="100" safety_factor="${safety}"/>
 
   <boundary_conditions>
     <boundary type="body_force" region="all" acceleration="0 -9.81"/>
     <boundary type="prescribed_displacement" region="left_side" component="x" value="0"/>
-    <boundary type="frictional_plane" region="all" point="0 0" normal="0 1" friction="0.3"/>
+    <boundary type="frictional_plane" region="all" point="0 0" normal="0 1" friction="${mu}"/>
     <boundary name="retaining" type="prescribed_displacement" region="slope_face" component="x" value="0"/>
     <boundary name="retaining" type="prescribed_displacement" region="slope_face" component="y" value="0"/>
   </boundary_conditions>

@@ -94,6 +94,29 @@ double flank_inclination(const SurfaceProfile& p, Size apex, int step, double fl
 }
 }  // namespace
 
+SurfaceProfile close_narrow_gaps(const SurfaceProfile& p, double width) {
+  const long n = static_cast<long>(p.height.size());
+  const long half = static_cast<long>(std::floor(0.5 * width / p.bin));
+  if (half <= 0) return p;
+  // Running max (min) over [k - half, k + half], empty bins left out.
+  const auto sweep = [&](const std::vector<double>& in, bool take_max) {
+    std::vector<double> out(in.size(), std::nan(""));
+    for (long k = 0; k < n; ++k) {
+      if (std::isnan(in[static_cast<Size>(k)])) continue;
+      double v = in[static_cast<Size>(k)];
+      for (long j = std::max(0L, k - half); j <= std::min(n - 1, k + half); ++j) {
+        const double h = in[static_cast<Size>(j)];
+        if (!std::isnan(h)) v = take_max ? std::max(v, h) : std::min(v, h);
+      }
+      out[static_cast<Size>(k)] = v;
+    }
+    return out;
+  };
+  SurfaceProfile closed = p;
+  closed.height = sweep(sweep(p.height, true), false);
+  return closed;
+}
+
 std::vector<Horst> find_horsts(const SurfaceProfile& p, double x_from, double x_to, double prominence) {
   std::vector<Horst> horsts;
   const long n = static_cast<long>(p.height.size());

@@ -50,6 +50,13 @@ struct Horst {
 // the least-squares slope of the bins beside the apex down to `prominence` below it.
 std::vector<Horst> find_horsts(const SurfaceProfile& p, double x_from, double x_to, double prominence);
 
+// The profile with every notch narrower than `width` filled (a morphological closing:
+// the running maximum, then the running minimum, over windows of that width). A crack
+// one or two lattice columns wide is not a graben: the nonlocal model does not resolve
+// features narrower than its horizon. Wider depressions keep their flanks; empty bins
+// stay empty.
+SurfaceProfile close_narrow_gaps(const SurfaceProfile& p, double width);
+
 struct Collapse {
   double time = 0, kinetic_energy = 0;
 };

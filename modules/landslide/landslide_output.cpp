@@ -11,6 +11,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
 #include "modules/landslide/landslide_measures.hpp"
@@ -50,6 +51,7 @@ class LandslideOutput final : public Output {
         toe_(p.has("toe") ? p.real("toe") : 1e300),
         threshold_(p.real("displacement_threshold")),
         prominence_(p.has("horst_prominence") ? p.real("horst_prominence") : 0),
+        min_width_(p.has("horst_min_width") ? p.real("horst_min_width") : -1),
         fraction_(p.real("collapse_fraction")),
         separation_(p.real("collapse_separation")),
         window_(p.real("collapse_window")) {}
@@ -68,6 +70,11 @@ class LandslideOutput final : public Output {
     s.real("horst_prominence", "m", "A horst stands at least this much above the profile on both sides "
                                     "(default 2 dx).")
         .positive()
+        .optional();
+    s.real("horst_min_width", "m", "Notches of the profile narrower than this are filled before the horsts are "
+                                   "sought (cracks a lattice column or two wide are not grabens; default: the "
+                                   "horizon, the model's resolution; 0: none).")
+        .non_negative()
         .optional();
     s.real("collapse_fraction", "", "A collapse is a kinetic-energy peak above this fraction of the largest (an undamped layer rings: lower values count the ringing).")
         .positive()
@@ -104,6 +111,7 @@ class LandslideOutput final : public Output {
     }
     reference_ = slope_reference(m, toe_);
     if (prominence_ == 0) prominence_ = 2 * m.spacing;
+    if (min_width_ < 0) min_width_ = m.horizon;
   }
 
   static constexpr const char* kHistoryHeader = "step,time,kinetic_energy,retrogression,run_out,max_displacement";
@@ -148,8 +156,10 @@ class LandslideOutput final : public Output {
       times_.push_back(std::stod(t));
       kinetic_.push_back(std::stod(e));
       last_retrogression_ = std::stod(retro);
+      retrogressions_.push_back(last_retrogression_);
     }
     while (next_profile_ < profile_times_.size() && profile_times_[next_profile_] <= m.time + 1e-12) ++next_profile_;
+    reload_profile_horsts(directory);
     start_ = std::chrono::steady_clock::now();
   }
 
@@ -166,6 +176,7 @@ class LandslideOutput final : public Output {
     // elastic ringing of the undamped layer moves points back and forth.
     const double now = retrogression(m, reference_, threshold_, start_displacement_);
     if (std::isnan(last_retrogression_) || now > last_retrogression_) last_retrogression_ = now;
+    retrogressions_.push_back(last_retrogression_);
     last_run_out_ = run_out(m, reference_);
     history_.row() << m.step << ',' << m.time << ',' << e << ',' << last_retrogression_ << ',' << last_run_out_ << ','
                    << largest;
@@ -191,17 +202,69 @@ class LandslideOutput final : public Output {
     const auto collapses = find_collapses(times_, kinetic_, fraction_, separation_, window_);
     out << "collapses (peaks of the kinetic energy averaged over " << window_ << " s, above " << fraction_
         << " of the largest): " << collapses.size() << "\n";
-    for (const auto& c : collapses)
-      out << "  t = " << c.time << " s, kinetic energy (averaged) " << c.kinetic_energy << " J/m\n";
-    out << "horsts on the last profile (prominence >= " << prominence_ << " m): " << last_horsts_.size() << "\n";
-    for (const auto& h : last_horsts_)
-      out << "  x = " << h.x << " m, apex " << h.apex_deg << " deg (flanks " << h.left_flank_deg << ", "
-          << h.right_flank_deg << " deg)\n";
+    write_collapses(out, collapses);
+    out << "horsts on the last profile (prominence >= " << prominence_ << " m, notches narrower than " << min_width_
+        << " m filled): " << last_horsts_.size() << "\n";
+    write_horsts(out, last_horsts_);
+    // Every profile, so that a spread can be followed block by block.
+    for (const auto& [time, horsts] : profile_horsts_) {
+      out << "horsts at t = " << time << " s: " << horsts.size() << "\n";
+      write_horsts(out, horsts, "    ");
+    }
     out << "wall time of the run since the output opened: " << wall << " s\n";
     directory_.clear();
   }
 
  private:
+  // Each collapse with the retrogression reached by its peak and what it added to the
+  // one before (a retrogressive slide grows in steps, one per collapse).
+  void write_collapses(std::ostream& out, const std::vector<Collapse>& collapses) const {
+    double before = 0;
+    for (const auto& c : collapses) {
+      const Size k = static_cast<Size>(std::lower_bound(times_.begin(), times_.end(), c.time - 1e-12) - times_.begin());
+      const double reached = k < retrogressions_.size() ? retrogressions_[k] : std::nan("");
+      out << "  t = " << c.time << " s, kinetic energy (averaged) " << c.kinetic_energy
+          << " J/m, retrogression by then " << reached << " m";
+      if (!std::isnan(reached)) out << " (+" << reached - before << " m)";
+      out << "\n";
+      if (!std::isnan(reached)) before = reached;
+    }
+  }
+
+  // The horsts of the profiles written before a restart (surface_profiles.csv names every
+  // profile, horsts.csv only those with a horst), by step.
+  void reload_profile_horsts(const std::filesystem::path& directory) {
+    std::map<long, std::pair<double, std::vector<Horst>>> by_step;
+    const auto rows = [](const std::filesystem::path& file, const auto& each) {
+      std::ifstream in(file);
+      std::string line;
+      std::getline(in, line);  // header
+      while (std::getline(in, line)) {
+        std::stringstream row(line);
+        std::vector<double> v;
+        for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
+        each(v);
+      }
+    };
+    rows(directory / "surface_profiles.csv", [&](const std::vector<double>& v) {
+      by_step[static_cast<long>(v[0])].first = v[1];
+    });
+    rows(directory / "horsts.csv", [&](const std::vector<double>& v) {
+      Horst h;
+      h.x = v[2], h.height = v[3], h.left_flank_deg = v[4], h.right_flank_deg = v[5], h.apex_deg = v[6];
+      by_step[static_cast<long>(v[0])].second.push_back(h);
+    });
+    profile_horsts_.clear();
+    for (auto& [step, entry] : by_step) profile_horsts_.push_back(std::move(entry));
+    if (!profile_horsts_.empty()) last_horsts_ = profile_horsts_.back().second;
+  }
+
+  static void write_horsts(std::ostream& out, const std::vector<Horst>& horsts, const char* indent = "  ") {
+    for (const auto& h : horsts)
+      out << indent << "x = " << h.x << " m, apex " << h.apex_deg << " deg (flanks " << h.left_flank_deg << ", "
+          << h.right_flank_deg << " deg)\n";
+  }
+
   void save_start(const Model& m) {
     start_displacement_ = m.displacement;
     std::ofstream out(directory_ / "landslide_start.csv");
@@ -220,7 +283,9 @@ class LandslideOutput final : public Output {
       }
     // Horsts: in the slid mass, from the back scarp to the front.
     const double back = std::isnan(last_retrogression_) ? reference_.crest_x : reference_.crest_x - last_retrogression_;
-    last_horsts_ = find_horsts(p, back - m.horizon, reference_.front_x + last_run_out_, prominence_);
+    last_horsts_ = find_horsts(close_narrow_gaps(p, min_width_), back - m.horizon, reference_.front_x + last_run_out_,
+                               prominence_);
+    profile_horsts_.emplace_back(m.time, last_horsts_);
     for (const auto& h : last_horsts_) {
       horsts_.row() << m.step << ',' << m.time << ',' << h.x << ',' << h.height << ',' << h.left_flank_deg << ','
                     << h.right_flank_deg << ',' << h.apex_deg;
@@ -231,11 +296,12 @@ class LandslideOutput final : public Output {
   SourceLocation where_;
   std::vector<double> profile_times_;
   double toe_;
-  double threshold_, prominence_, fraction_, separation_, window_;
+  double threshold_, prominence_, min_width_, fraction_, separation_, window_;
   SlopeReference reference_;
   std::filesystem::path directory_;
   CsvFile history_, profiles_, horsts_;
-  std::vector<double> times_, kinetic_, start_displacement_;
+  std::vector<double> times_, kinetic_, retrogressions_, start_displacement_;
+  std::vector<std::pair<double, std::vector<Horst>>> profile_horsts_;  // every profile so far
   Size next_profile_ = 0;
   double last_retrogression_ = std::nan(""), last_run_out_ = 0;
   std::vector<Horst> last_horsts_;

@@ -32,6 +32,42 @@ TEST_CASE("landslide measures: a triangular horst has the apex angle of its flan
   CHECK(find_horsts(p, 0, 40, 20.0).empty());
 }
 
+TEST_CASE("landslide measures: cracks narrower than the closing width are no grabens") {
+  // The 60/45 deg horst of the test above with three cracks one bin wide and 4 m deep cut
+  // into its flanks: raw, each crack makes extra peaks; closed at 1 m, each crack
+  // is filled to the level of its lower neighbour bin (within one bin's rise of the
+  // steeper flank, bin tan 60 deg, of the uncut profile) and the horst is found once.
+  SurfaceProfile p;
+  p.x0 = 0;
+  p.bin = 0.25;
+  for (int k = 0; k < 160; ++k) {
+    const double x = p.x(static_cast<Size>(k));
+    const double up = 2 + std::tan(60 * M_PI / 180) * (x - 15), down = 2 + 5 * std::tan(60 * M_PI / 180) - (x - 20);
+    p.height.push_back(std::max(2.0, x <= 20 ? up : down));
+  }
+  const SurfaceProfile uncut = p;
+  for (int k : {64, 70, 95}) p.height[static_cast<Size>(k)] -= 4;  // outside the flank fits
+  p.height[150] = std::nan("");  // an empty bin stays empty
+  CHECK(find_horsts(p, 0, 40, 2.0).size() > 1);
+  const SurfaceProfile closed = close_narrow_gaps(p, 1.0);
+  for (Size k = 0; k < 150; ++k) {
+    CHECK(closed.height[k] >= p.height[k]);
+    CHECK(closed.height[k] <= uncut.height[k] + 1e-12);
+    CHECK(closed.height[k] >= uncut.height[k] - p.bin * std::tan(60 * M_PI / 180) - 1e-12);
+  }
+  CHECK(std::isnan(closed.height[150]));
+  const auto horsts = find_horsts(closed, 0, 40, 2.0);
+  REQUIRE(horsts.size() == 1);
+  CHECK(horsts[0].apex_deg == Approx(75).margin(1));
+  // A graben wider than the closing width stays: 3 m wide, 4 m deep, in a flat ground.
+  SurfaceProfile flat;
+  flat.bin = 0.25;
+  flat.height.assign(80, 10.0);
+  for (Size k = 30; k < 42; ++k) flat.height[k] = 6.0;
+  const SurfaceProfile kept = close_narrow_gaps(flat, 1.0);
+  for (Size k = 0; k < 80; ++k) CHECK(kept.height[k] == flat.height[k]);
+}
+
 TEST_CASE("landslide measures: collapses are the peaks of the averaged kinetic energy") {
   std::vector<double> t, e;
   for (int k = 0; k <= 4000; ++k) {
