@@ -175,4 +175,15 @@ std::vector<Collapse> find_collapses(const std::vector<double>& time, const std:
   return peaks;
 }
 
+void attach_retrogression(std::vector<Collapse>& collapses, const std::vector<double>& time,
+                          const std::vector<double>& retrogression) {
+  double before = 0;
+  for (auto& c : collapses) {
+    const auto k = static_cast<Size>(std::lower_bound(time.begin(), time.end(), c.time - 1e-12) - time.begin());
+    c.retrogression = k < retrogression.size() ? retrogression[k] : std::nan("");
+    c.added = c.retrogression - before;
+    if (!std::isnan(c.retrogression)) before = c.retrogression;
+  }
+}
+
 }  // namespace periporo

@@ -5,6 +5,7 @@
 // output and by the tests.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "periporo/base/types.hpp"
@@ -59,6 +60,9 @@ SurfaceProfile close_narrow_gaps(const SurfaceProfile& p, double width);
 
 struct Collapse {
   double time = 0, kinetic_energy = 0;
+  // Retrogression reached by the first sample at or after the peak, and what it added to
+  // that of the collapse before (NaN while no point has moved that much).
+  double retrogression = std::nan(""), added = std::nan("");
 };
 // Peaks of a kinetic-energy history, smoothed by a centred moving average over `window`
 // seconds (an undamped layer rings: its kinetic energy swings with the elastic modes):
@@ -67,5 +71,10 @@ struct Collapse {
 // smoothed one.
 std::vector<Collapse> find_collapses(const std::vector<double>& time, const std::vector<double>& kinetic,
                                      double fraction, double separation, double window = 0);
+
+// Fills each collapse's retrogression and added from a retrogression history sampled at
+// `time` (a retrogressive slide grows in steps, one per collapse).
+void attach_retrogression(std::vector<Collapse>& collapses, const std::vector<double>& time,
+                          const std::vector<double>& retrogression);
 
 }  // namespace periporo

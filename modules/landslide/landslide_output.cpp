@@ -199,7 +199,8 @@ class LandslideOutput final : public Output {
     out << "retrogression (crest to the farthest point displaced > " << threshold_ << " m so far): " << last_retrogression_
         << " m\n";
     out << "run-out (advance of the front): " << last_run_out_ << " m\n";
-    const auto collapses = find_collapses(times_, kinetic_, fraction_, separation_, window_);
+    auto collapses = find_collapses(times_, kinetic_, fraction_, separation_, window_);
+    attach_retrogression(collapses, times_, retrogressions_);
     out << "collapses (peaks of the kinetic energy averaged over " << window_ << " s, above " << fraction_
         << " of the largest): " << collapses.size() << "\n";
     write_collapses(out, collapses);
@@ -216,18 +217,12 @@ class LandslideOutput final : public Output {
   }
 
  private:
-  // Each collapse with the retrogression reached by its peak and what it added to the
-  // one before (a retrogressive slide grows in steps, one per collapse).
-  void write_collapses(std::ostream& out, const std::vector<Collapse>& collapses) const {
-    double before = 0;
+  static void write_collapses(std::ostream& out, const std::vector<Collapse>& collapses) {
     for (const auto& c : collapses) {
-      const Size k = static_cast<Size>(std::lower_bound(times_.begin(), times_.end(), c.time - 1e-12) - times_.begin());
-      const double reached = k < retrogressions_.size() ? retrogressions_[k] : std::nan("");
       out << "  t = " << c.time << " s, kinetic energy (averaged) " << c.kinetic_energy
-          << " J/m, retrogression by then " << reached << " m";
-      if (!std::isnan(reached)) out << " (+" << reached - before << " m)";
+          << " J/m, retrogression by then " << c.retrogression << " m";
+      if (!std::isnan(c.added)) out << " (+" << c.added << " m)";
       out << "\n";
-      if (!std::isnan(reached)) before = reached;
     }
   }
 

@@ -8,7 +8,12 @@
 //   docs/examples/sainte_monique.md) after the retaining support is removed: the failure
 //   starts at the toe (at 0.5 s every point displaced by more than 1 m since t = 0 lies
 //   in front of the crest), the crest retreats (the slide reaches behind it, by more
-//   than one spacing), the front advances, and nothing goes unstable over 6 s.
+//   than one spacing), the front advances, and nothing goes unstable over 6 s;
+// - the coarsest slope (dx = 1.5 m) on a weak base (mu = 0.04, a weak layer at the toe
+//   level): the slide starts at the toe and retrogresses beyond two slope heights
+//   (34 m) within 8 s, stably. The paper's five collapses are not reproduced (one
+//   kinetic-energy peak; docs/examples/sainte_monique.md), so the test does not ask for
+//   them.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -96,4 +101,27 @@ TEST_CASE("Sainte-Monique, coarse: failure starts at the toe and retreats behind
   CHECK(later > m.spacing);  // and reaches at least a lattice column behind the crest
   CHECK(front > 0.5);
   CHECK(m.time == Approx(6));  // no instability stopped the run
+}
+
+TEST_CASE("Sainte-Monique, coarse, weak base: the slide retrogresses beyond two slope heights, stably") {
+  Scene scene = build({"parameters.dx=1.5", "parameters.mu=0.04", "integrator.end_time=8"});
+  Simulation& sim = *scene.simulation;
+  const Model& m = sim.model;
+  const SlopeReference ref = slope_reference(m);
+  const TemporaryDirectory scratch("periporo_slope_weak_base");
+  std::vector<double> start;
+  double early = std::nan(""), later = -1e9, front = 0;
+  sim.run(scratch.path(), [&](const Progress& p) {
+    if (!p.stage.empty()) return;
+    if (start.empty()) start = m.displacement;
+    if (std::isnan(early) && p.time >= 0.5) early = retrogression(m, ref, 1.0, start);
+    if (p.time >= 0.5) later = std::max(later, retrogression(m, ref, 1.0, start));
+    front = run_out(m, ref);
+  });
+  INFO("crest x " << ref.crest_x << " m; retrogression at 0.5 s " << early << " m, largest later " << later
+                  << " m; run-out at 8 s " << front << " m");
+  CHECK(!(early > 0));  // at 0.5 s nothing behind the crest has moved 1 m yet (NaN: nothing has)
+  CHECK(later > 2 * 17.0);
+  CHECK(front > 5);
+  CHECK(m.time == Approx(8));
 }

@@ -86,6 +86,24 @@ TEST_CASE("landslide measures: collapses are the peaks of the averaged kinetic e
   CHECK(smooth[1].time == Approx(20).margin(0.1));
 }
 
+TEST_CASE("landslide measures: each collapse carries the retrogression it added") {
+  // A scarp that steps back 8 m at 5.1 s and 7 m more at 20.1 s, sampled every 0.1 s;
+  // collapses at 5.05 and 20.05 s read the first sample after them. None moved before 1 s.
+  std::vector<double> t, r;
+  for (int k = 0; k <= 400; ++k) {
+    t.push_back(0.1 * k);
+    r.push_back(t.back() < 1 ? std::nan("") : t.back() < 5.1 ? -2.0 : t.back() < 20.1 ? 6.0 : 13.0);
+  }
+  std::vector<Collapse> c = {{0.5, 1}, {5.05, 10}, {20.05, 5}};
+  attach_retrogression(c, t, r);
+  CHECK(std::isnan(c[0].retrogression));
+  CHECK(std::isnan(c[0].added));
+  CHECK(c[1].retrogression == Approx(6));
+  CHECK(c[1].added == Approx(6));  // counted from the crest
+  CHECK(c[2].retrogression == Approx(13));
+  CHECK(c[2].added == Approx(7));
+}
+
 TEST_CASE("landslide measures: crest, front, retrogression and run-out of a lattice slope") {
   testing::Environment env;
   std::string xml = testing::block_scene(2, {{"spacing", "0.5"}, {"upper", "1 1"}});
