@@ -39,34 +39,43 @@ struct Configuration {
 };
 
 const std::vector<Configuration>& configurations() {
-  // The shipped scene is bond-associated; "point" runs swap in the point formulation
+  // The shipped scene: bond-associated, the paper's values, the base friction 0.3 on the
+  // effective stress (mu = 0.097 on the total stress). "total" runs read the paper's
+  // 0.3 literally, on the total stress; "point" runs swap in the point formulation
   // with the split penalty C_s = 0.5 (the stage-1 scene) and its 0.8 safety factor.
+  const std::vector<std::string> total = {"parameters.mu=0.3"};
   const std::vector<std::string> point = {"parameters.safety=0.8"};
   const auto with = [](std::vector<std::string> a, const std::vector<std::string>& b) {
     a.insert(a.end(), b.begin(), b.end());
     return a;
   };
   static const std::vector<Configuration> list = {
-      {"paper", "the paper's values as stated (h = -1 kPa), bond-associated, dx = 0.75 m", {}},
-      {"h-0.1", "h = -0.1 MPa", {"parameters.h=-1e5"}},
-      {"h-0.3", "h = -0.3 MPa", {"parameters.h=-3e5"}},
-      {"h-0.5", "h = -0.5 MPa (near the uniqueness bound -3G/a2 = -579 kPa)", {"parameters.h=-5e5"}},
-      {"h-0.3_cr3", "h = -0.3 MPa, c_r = 3 kPa (near remoulded)", {"parameters.h=-3e5", "parameters.cr=3e3"}},
-      {"h-0.3_base5", "h = -0.3 MPa, 5 m of soil below the toe", {"parameters.h=-3e5", "parameters.below_toe=5"}},
-      {"h-0.3_base10", "h = -0.3 MPa, 10 m of soil below the toe", {"parameters.h=-3e5", "parameters.below_toe=10"}},
-      {"h-0.3_dx1", "h = -0.3 MPa, dx = 1 m", {"parameters.h=-3e5", "parameters.dx=1"}},
-      {"h-0.3_dx0.5", "h = -0.3 MPa, dx = 0.5 m", {"parameters.h=-3e5", "parameters.dx=0.5"}},
-      {"weak_base", "a weak layer at the toe level: base friction 0.04 (mu sigma_v = 10 kPa = c_r under the plateau)",
-       {"parameters.mu=0.04"}},
-      {"weak_base_h-0.3", "weak base (mu = 0.04) and h = -0.3 MPa", {"parameters.mu=0.04", "parameters.h=-3e5"}},
-      {"h-0.3_failure", "h = -0.3 MPa with bond failure (s_c = 0.5) and short-range contact", {"parameters.h=-3e5"}, 0.5},
-      {"h-0.3_dt0.8", "h = -0.3 MPa with the default safety factor 0.8", {"parameters.h=-3e5", "parameters.safety=0.8"}},
-      {"point", "point formulation, split C_s = 0.5 (the stage-1 scene), h = -1 kPa", point},
-      {"point_h-0.3", "point formulation, split C_s = 0.5, h = -0.3 MPa", with(point, {"parameters.h=-3e5"})},
-      {"case1", "c0 = 30 kPa (the paper's case 1), h = -1 kPa", {"parameters.c0=30e3"}},
-      {"case1_h-0.3", "c0 = 30 kPa, h = -0.3 MPa", {"parameters.c0=30e3", "parameters.h=-3e5"}},
-      {"paper_dt", "the paper's values with its dt = 1e-4 s, first 3.8 s",
+      {"shipped", "the scene as shipped (the paper's values; base friction 0.3 on the effective stress)", {}},
+      {"shipped_h-0.3", "shipped, h = -0.3 MPa", {"parameters.h=-3e5"}},
+      {"shipped_h-0.1", "shipped, h = -0.1 MPa", {"parameters.h=-1e5"}},
+      {"shipped_cr3", "shipped, c_r = 3 kPa, h = -0.1 MPa", {"parameters.cr=3e3", "parameters.h=-1e5"}},
+      {"shipped_dx1", "shipped at dx = 1 m", {"parameters.dx=1"}},
+      {"shipped_dx1.5", "shipped at dx = 1.5 m", {"parameters.dx=1.5"}},
+      {"shipped_dx0.5", "shipped at dx = 0.5 m", {"parameters.dx=0.5"}},
+      {"shipped_base5", "shipped with 5 m of soil below the toe", {"parameters.below_toe=5"}},
+      {"shipped_case1", "shipped with c0 = 30 kPa (the paper's case 1)", {"parameters.c0=30e3"}},
+      {"shipped_point", "shipped on the point formulation (split C_s = 0.5)", point},
+      {"shipped_paper_dt", "shipped with the paper's dt = 1e-4 s, first 3.8 s",
        {"integrator.time_step=1e-4", "integrator.end_time=3.8"}},
+      {"total", "the base friction 0.3 on the total stress (the literal reading)", total},
+      {"total_h-0.1", "total, h = -0.1 MPa", with(total, {"parameters.h=-1e5"})},
+      {"total_h-0.3", "total, h = -0.3 MPa", with(total, {"parameters.h=-3e5"})},
+      {"total_h-0.5", "total, h = -0.5 MPa (near the uniqueness bound -3G/a2 = -579 kPa)",
+       with(total, {"parameters.h=-5e5"})},
+      {"total_h-0.3_cr3", "total, h = -0.3 MPa, c_r = 3 kPa", with(total, {"parameters.h=-3e5", "parameters.cr=3e3"})},
+      {"total_h-0.3_base5", "total, h = -0.3 MPa, 5 m of soil below the toe",
+       with(total, {"parameters.h=-3e5", "parameters.below_toe=5"})},
+      {"total_h-0.3_failure", "total, h = -0.3 MPa, bond failure (s_c = 0.5) and short-range contact",
+       with(total, {"parameters.h=-3e5"}), 0.5},
+      {"total_point", "total, point formulation (the stage-1 scene with 3-horizon supports)", with(total, point)},
+      {"weak_base", "a weak layer at the toe level: base friction 0.04 on the total stress (mu sigma_v = c_r under "
+                    "the plateau)", {"parameters.mu=0.04"}},
+      {"weak_base_h-0.3", "weak base (mu = 0.04) and h = -0.3 MPa", {"parameters.mu=0.04", "parameters.h=-3e5"}},
   };
   return list;
 }
@@ -76,7 +85,7 @@ std::string scene_text(const Configuration& c) {
   std::stringstream s;
   s << in.rdbuf();
   std::string xml = s.str();
-  if (c.name.rfind("point", 0) == 0) {
+  if (c.name.find("point") != std::string::npos) {
     const std::string bond = "<correspondence type=\"bond_associated\"/>";
     xml.replace(xml.find(bond), bond.size(), "<stabilization coefficient=\"0.5\" modulus=\"split\"/>");
   }

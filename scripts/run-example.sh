@@ -2,7 +2,7 @@
 # Quick start, part 1: installs what is missing, builds, runs an example scene and plots
 # it. Without an argument: the tutorial scene (an elastic block squeezed between two
 # platens), its loading curve and energy balance, in results/compression_block/.
-#   bash scripts/run-example.sh sainte_monique   # the paper's example 2 (about 1-2 min)
+#   bash scripts/run-example.sh sainte_monique   # the paper's example 2 (about 5 min)
 #   bash scripts/run-example.sh shear_bands      # the paper's example 1 (about 10 s)
 # Results: VTK series (.pvd for ParaView), CSV histories, PNG plots.
 set -euo pipefail

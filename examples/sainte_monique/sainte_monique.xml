@@ -35,9 +35,13 @@
   - equilibration: 10 s with adaptive (critical) damping of the slowest mode, checked
     for equilibrium; not re-referenced, so displacements include the equilibration
     settlement and the landslide measures count them from t = 0;
-  - the base: kinematic Coulomb contact with a rigid plane (mu = 0.3, the paper's),
-    soil can slide and lift off; mu = 0.04 (set parameters.mu=0.04) stands for a weak
-    layer at the toe level, mu sigma_v = c_r under the plateau; left side: roller;
+  - the base: kinematic Coulomb contact with a rigid plane, soil can slide and lift
+    off. The paper's mu = 0.3 is the friction of a porous medium, on the effective
+    normal stress; our undrained contact sees the total stress, so the same base
+    strength needs mu = 0.3 sigma_v'/sigma_v = 0.3 (1480 - 1000)/1480 = 0.097 (water
+    table at the surface): 24 kPa under the plateau, between c_r and c0. The literal
+    reading, 0.3 on the total stress (74 kPa, stronger than the clay): set
+    parameters.mu=0.3. Left side: roller;
   - formulation: bond-associated correspondence (one F, stress and material state per
     bond, no zero-energy penalty: the point formulation's elastic penalty locked the
     slide, docs/examples/sainte_monique.md has both);
@@ -53,7 +57,8 @@
 -->
 <periporo dimension="2" title="paper example 2: Sainte-Monique retrogressive slope failure">
   <parameters dx="0.75" H="17" angle="24" plateau="335" erosion="3" below_toe="0" front="60"
-              c0="35e3" cr="1e4" h="-1e3" mu="0.3" equilibration="10" safety="0.4"
+              c0="35e3" cr="1e4" h="-1e3" mu_effective="0.3" mu="mu_effective * (1480 - 1000) / 1480"
+              equilibration="10" safety="0.4"
               crest="plateau" face_foot="plateau + (H - erosion) / tan(angle*deg)"
               front_end="face_foot + front"
               top="ceil((below_toe + H) / dx - 0.5) * dx"

@@ -4,11 +4,12 @@
 //   interior (2 horizons from ground and base) is geostatic: total vertical stress within 2 % of rho g depth, effective
 //   horizontal stress within 2 % of K0 times the effective vertical one (pore pressure
 //   rho_w g depth), no yielded point, kinetic energy at rest (< 1e-6 of the stored);
-// - the coarse slope (dx = 1 m; at 1.5 m the slide does not reach the crest, see
-//   docs/examples/sainte_monique.md) after the retaining support is removed: the failure
+// - the coarse slope (dx = 1 m, the shipped scene: bond-associated, base friction 0.3 on
+//   the effective stress; docs/examples/sainte_monique.md) after the retaining support is removed: the failure
 //   starts at the toe (at 0.5 s every point displaced by more than 1 m since t = 0 lies
-//   in front of the crest), the crest retreats (the slide reaches behind it, by more
-//   than one spacing), the front advances, and nothing goes unstable over 6 s;
+//   in front of the crest), the crest retreats (the slide reaches more than two slope
+//   heights, 34 m, behind it), the front advances by more than 5 m, and nothing goes
+//   unstable over 6 s;
 // - the coarsest slope (dx = 1.5 m) on a weak base (mu = 0.04, a weak layer at the toe
 //   level): the slide starts at the toe and retrogresses beyond two slope heights
 //   (34 m) within 8 s, stably. The paper's five collapses are not reproduced (one
@@ -98,8 +99,8 @@ TEST_CASE("Sainte-Monique, coarse: failure starts at the toe and retreats behind
   INFO("crest x " << ref.crest_x << " m; retrogression at 0.5 s " << early << " m, largest later " << later
                   << " m; run-out at 6 s " << front << " m");
   CHECK(early < 0);   // the moving mass starts in front of the crest: at the toe
-  CHECK(later > m.spacing);  // and reaches at least a lattice column behind the crest
-  CHECK(front > 0.5);
+  CHECK(later > 2 * 17.0);  // and reaches beyond two slope heights behind the crest (40.5 m)
+  CHECK(front > 5);          // 9.7 m
   CHECK(m.time == Approx(6));  // no instability stopped the run
 }
 
