@@ -5,8 +5,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <fstream>
 
 #include "modules/landslide/landslide_measures.hpp"
+#include "periporo/base/temporary_directory.hpp"
 #include "periporo/simulation/model.hpp"
 #include "scene_fixture.hpp"
 
@@ -87,12 +89,14 @@ TEST_CASE("landslide measures: collapses are the peaks of the averaged kinetic e
 }
 
 TEST_CASE("landslide measures: each collapse carries the retrogression it added") {
-  // A scarp that steps back 8 m at 5.1 s and 7 m more at 20.1 s, sampled every 0.1 s;
-  // collapses at 5.05 and 20.05 s read the first sample after them. None moved before 1 s.
+  // A scarp that steps back 8 m at 5.1 s (and 0.5 m more at 5.2 s) and to 13 m at 20.1 s,
+  // sampled every 0.1 s; collapses at 5.05 and 20.05 s read the first sample after them.
+  // None moved before 1 s.
   std::vector<double> t, r;
   for (int k = 0; k <= 400; ++k) {
     t.push_back(0.1 * k);
-    r.push_back(t.back() < 1 ? std::nan("") : t.back() < 5.1 ? -2.0 : t.back() < 20.1 ? 6.0 : 13.0);
+    const double s = t.back();
+    r.push_back(s < 1 ? std::nan("") : s < 5.1 ? -2.0 : s < 5.2 ? 6.0 : s < 20.1 ? 6.5 : 13.0);
   }
   std::vector<Collapse> c = {{0.5, 1}, {5.05, 10}, {20.05, 5}};
   attach_retrogression(c, t, r);
@@ -102,6 +106,35 @@ TEST_CASE("landslide measures: each collapse carries the retrogression it added"
   CHECK(c[1].added == Approx(6));  // counted from the crest
   CHECK(c[2].retrogression == Approx(13));
   CHECK(c[2].added == Approx(7));
+}
+
+TEST_CASE("landslide measures: the output fills cracks narrower than a horizon before it seeks horsts") {
+  // The lattice slope of the test below with one column of points on its face (X in
+  // [11, 11.5)) moved down by 2 m: a crack one spacing wide. By default (closing over
+  // the horizon, 1.5 m) no horst; with horst_min_width = 0 the crack's downslope edge is one.
+  const auto horsts_found = [](const std::string& width) {
+    testing::Environment env;
+    const std::string output = "<outputs><output type=\"landslide\" profiles_at=\"0\" horst_prominence=\"1\"" +
+                               width + "/></outputs>\n";
+    std::string xml = testing::block_scene(2, {{"spacing", "0.5"}, {"upper", "1 1"}}, output);
+    xml.replace(xml.find("<box lower=\"0 0\" upper=\"1 1\"/>"), 30, "<polygon points=\"0 0  14 0  10 4  0 4\"/>");
+    Scene scene = env.build(xml);
+    Model& m = scene.simulation->model;
+    for (Size i = 0; i < m.point_count(); ++i)
+      if (m.reference_position[2 * i] > 11 && m.reference_position[2 * i] < 11.5) m.displacement[2 * i + 1] = -2.0;
+    const TemporaryDirectory scratch("periporo_landslide_crack");
+    // The cut column inverts its neighbours' families in the first step; the profile at
+    // t = 0 is written before that step, and the run stops with its last good state.
+    CHECK_THROWS_AS(scene.simulation->run(scratch.path()), RunError);
+    std::ifstream in(scratch.path() / "horsts.csv");
+    std::string line;
+    Size rows = 0;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) ++rows;
+    return rows;
+  };
+  CHECK(horsts_found("") == 0);
+  CHECK(horsts_found(" horst_min_width=\"0\"") >= 1);
 }
 
 TEST_CASE("landslide measures: crest, front, retrogression and run-out of a lattice slope") {
