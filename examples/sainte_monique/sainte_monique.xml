@@ -28,10 +28,11 @@
   - Tresca-like cone: a1 = 0, a2 = sqrt(3) (the plane-strain match for phi = 0);
   - the retaining force: during an equilibration stage under gravity the points
     within 3 horizons of the slope face (and of the eroded face, and of the plateau
-    next to the crest) are held fixed; the force of that support is the retaining
-    force, and the event at t = 0 removes it. 3 horizons: the bond-associated
-    formulation needs that much for a support's reaction (docs/theory.md 6.1); the
-    left roller is as thick;
+    next to the crest) are held fixed: a strip of width 6 horizons, since a strip
+    holds the points within half its width. The force of that support is the
+    retaining force, and the event at t = 0 removes it. 3 horizons: the
+    bond-associated formulation needs that much for a support's reaction
+    (docs/theory.md 6.1); the left roller is as thick;
   - equilibration: 10 s with adaptive (critical) damping of the slowest mode, checked
     for equilibrium; not re-referenced, so displacements include the equilibration
     settlement and the landslide measures count them from t = 0;
@@ -87,7 +88,7 @@
     <region name="left_side"><box lower="-1 -1" upper="${3 * 3.015 * dx} ${below_toe + H + 1}"/></region>
     <region name="slope_face">
       <strip points="${crest - 3 * 3.015 * dx} ${below_toe + H}  ${crest} ${below_toe + H}  ${face_foot} ${below_toe + erosion}  ${face_foot} ${below_toe}"
-             width="${3 * 3.015 * dx}"/>
+             width="${6 * 3.015 * dx}"/>
     </region>
   </regions>
 
