@@ -40,6 +40,32 @@ Scene build(const std::vector<std::string>& overrides) {
   return build_scene_from_file(scene_file, env.registry, env.plugins, options);
 }
 
+// A coarse slope run: the retrogression at 0.5 s, the largest one after it and the run-out
+// at the end, all counted from the state at t = 0 (after the stage).
+struct SlideHistory {
+  SlopeReference ref;
+  double early = std::nan(""), later = -1e9, front = 0, end_time = 0;
+};
+
+SlideHistory run_slide(const std::vector<std::string>& overrides, const char* scratch_name) {
+  Scene scene = build(overrides);
+  Simulation& sim = *scene.simulation;
+  const Model& m = sim.model;
+  SlideHistory h;
+  h.ref = slope_reference(m);
+  const TemporaryDirectory scratch(scratch_name);
+  std::vector<double> start;
+  sim.run(scratch.path(), [&](const Progress& p) {
+    if (!p.stage.empty()) return;
+    if (start.empty()) start = m.displacement;  // the state at t = 0 (after the first step: < 1 mm)
+    if (std::isnan(h.early) && p.time >= 0.5) h.early = retrogression(m, h.ref, 1.0, start);
+    if (p.time >= 0.5) h.later = std::max(h.later, retrogression(m, h.ref, 1.0, start));
+    h.front = run_out(m, h.ref);
+  });
+  h.end_time = m.time;
+  return h;
+}
+
 }  // namespace
 
 TEST_CASE("Sainte-Monique: the slope after equilibration is geostatic and at rest") {
@@ -82,47 +108,22 @@ TEST_CASE("Sainte-Monique: the slope after equilibration is geostatic and at res
 }
 
 TEST_CASE("Sainte-Monique, coarse: failure starts at the toe and retreats behind the crest, stably") {
-  Scene scene = build({"parameters.dx=1.0", "integrator.end_time=6"});
-  Simulation& sim = *scene.simulation;
-  const Model& m = sim.model;
-  const SlopeReference ref = slope_reference(m);
-  const TemporaryDirectory scratch("periporo_slope_coarse");
-  std::vector<double> start;
-  double early = std::nan(""), later = -1e9, front = 0;
-  sim.run(scratch.path(), [&](const Progress& p) {
-    if (!p.stage.empty()) return;
-    if (start.empty()) start = m.displacement;  // the state at t = 0 (after the first step: < 1 mm)
-    if (std::isnan(early) && p.time >= 0.5) early = retrogression(m, ref, 1.0, start);
-    if (p.time >= 0.5) later = std::max(later, retrogression(m, ref, 1.0, start));
-    front = run_out(m, ref);
-  });
-  INFO("crest x " << ref.crest_x << " m; retrogression at 0.5 s " << early << " m, largest later " << later
-                  << " m; run-out at 6 s " << front << " m");
-  CHECK(early < 0);   // the moving mass starts in front of the crest: at the toe
-  CHECK(later > 2 * 17.0);  // and reaches beyond two slope heights behind the crest (40.5 m)
-  CHECK(front > 5);          // 9.7 m
-  CHECK(m.time == Approx(6));  // no instability stopped the run
+  const SlideHistory h = run_slide({"parameters.dx=1.0", "integrator.end_time=6"}, "periporo_slope_coarse");
+  INFO("retrogression at 0.5 s " << h.early << " m, largest later " << h.later << " m; run-out at 6 s " << h.front
+                                 << " m");
+  CHECK(h.early < 0);         // the moving mass starts in front of the crest: at the toe
+  CHECK(h.later > 2 * 17.0);  // and reaches beyond two slope heights behind the crest (39.5 m)
+  CHECK(h.front > 5);         // 9.75 m
+  CHECK(h.end_time == Approx(6));  // no instability stopped the run
 }
 
 TEST_CASE("Sainte-Monique, coarse, weak base: the slide retrogresses beyond two slope heights, stably") {
-  Scene scene = build({"parameters.dx=1.5", "parameters.mu=0.04", "integrator.end_time=8"});
-  Simulation& sim = *scene.simulation;
-  const Model& m = sim.model;
-  const SlopeReference ref = slope_reference(m);
-  const TemporaryDirectory scratch("periporo_slope_weak_base");
-  std::vector<double> start;
-  double early = std::nan(""), later = -1e9, front = 0;
-  sim.run(scratch.path(), [&](const Progress& p) {
-    if (!p.stage.empty()) return;
-    if (start.empty()) start = m.displacement;
-    if (std::isnan(early) && p.time >= 0.5) early = retrogression(m, ref, 1.0, start);
-    if (p.time >= 0.5) later = std::max(later, retrogression(m, ref, 1.0, start));
-    front = run_out(m, ref);
-  });
-  INFO("crest x " << ref.crest_x << " m; retrogression at 0.5 s " << early << " m, largest later " << later
-                  << " m; run-out at 8 s " << front << " m");
-  CHECK(!(early > 0));  // at 0.5 s nothing behind the crest has moved 1 m yet (NaN: nothing has)
-  CHECK(later > 2 * 17.0);
-  CHECK(front > 5);
-  CHECK(m.time == Approx(8));
+  const SlideHistory h =
+      run_slide({"parameters.dx=1.5", "parameters.mu=0.04", "integrator.end_time=8"}, "periporo_slope_weak_base");
+  INFO("retrogression at 0.5 s " << h.early << " m, largest later " << h.later << " m; run-out at 8 s " << h.front
+                                 << " m");
+  CHECK(!(h.early > 0));  // at 0.5 s nothing behind the crest has moved 1 m yet (NaN: nothing has)
+  CHECK(h.later > 2 * 17.0);
+  CHECK(h.front > 5);
+  CHECK(h.end_time == Approx(8));
 }

@@ -14,8 +14,10 @@
 
 using namespace periporo;
 
-TEST_CASE("landslide measures: a triangular horst has the apex angle of its flanks") {
-  // Flanks rising at 60 deg and falling at 45 deg from an apex at x = 20, base height 2.
+namespace {
+// Flanks rising at 60 deg and falling at 45 deg from an apex at x = 20, base height 2,
+// in bins of 0.25 m over 40 m.
+SurfaceProfile triangular_horst() {
   SurfaceProfile p;
   p.x0 = 0;
   p.bin = 0.25;
@@ -24,6 +26,12 @@ TEST_CASE("landslide measures: a triangular horst has the apex angle of its flan
     const double up = 2 + std::tan(60 * M_PI / 180) * (x - 15), down = 2 + 5 * std::tan(60 * M_PI / 180) - (x - 20);
     p.height.push_back(std::max(2.0, x <= 20 ? up : down));
   }
+  return p;
+}
+}  // namespace
+
+TEST_CASE("landslide measures: a triangular horst has the apex angle of its flanks") {
+  const SurfaceProfile p = triangular_horst();
   const auto horsts = find_horsts(p, 0, 40, 2.0);
   REQUIRE(horsts.size() == 1);
   CHECK(horsts[0].x == Approx(20).margin(0.25));
@@ -39,14 +47,7 @@ TEST_CASE("landslide measures: cracks narrower than the closing width are no gra
   // into its flanks: raw, each crack makes extra peaks; closed at 1 m, each crack
   // is filled to the level of its lower neighbour bin (within one bin's rise of the
   // steeper flank, bin tan 60 deg, of the uncut profile) and the horst is found once.
-  SurfaceProfile p;
-  p.x0 = 0;
-  p.bin = 0.25;
-  for (int k = 0; k < 160; ++k) {
-    const double x = p.x(static_cast<Size>(k));
-    const double up = 2 + std::tan(60 * M_PI / 180) * (x - 15), down = 2 + 5 * std::tan(60 * M_PI / 180) - (x - 20);
-    p.height.push_back(std::max(2.0, x <= 20 ? up : down));
-  }
+  SurfaceProfile p = triangular_horst();
   const SurfaceProfile uncut = p;
   for (int k : {64, 70, 95}) p.height[static_cast<Size>(k)] -= 4;  // outside the flank fits
   p.height[150] = std::nan("");  // an empty bin stays empty
