@@ -17,6 +17,7 @@ add_library(periporo_core SHARED
   periporo/geometry/lattice.cpp
   periporo/discretization/bond_families.cpp
   periporo/discretization/bond_integration.cpp
+  periporo/discretization/consistent_bond_weights.cpp
   periporo/mechanics/shape_tensor.cpp
   periporo/mechanics/bond_failure.cpp
   periporo/mechanics/deformation_gradient.cpp

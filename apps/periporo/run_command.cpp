@@ -66,6 +66,7 @@ std::string describe(const Scene& scene) {
                   s.time_step / estimate, estimate);
     text += line;
   }
+  if (!m.bond_integration.weight_report.empty()) text += "weights    " + m.bond_integration.weight_report + "\n";
   for (const auto& field : m.fields)
     if (const std::string d = field->describe(m, s.time_step); !d.empty()) text += "field      " + d + "\n";
   for (const auto& w : scene.warnings) text += "warning    " + w + "\n";

@@ -26,6 +26,7 @@ namespace {
 
 const char* const kBond = "type=\"bond_associated\"";
 const char* const kBondPoints = "type=\"bond_associated\" volume=\"points\"";
+const char* const kBondConsistent = "type=\"bond_associated\" weights=\"consistent\"";
 
 Mat3 rotation(int D, double theta) {
   return Eigen::AngleAxisd(theta, Vec3(0, 0, 1)).toRotationMatrix() *
@@ -70,7 +71,7 @@ double largest_bond_stress(const Model& m) {
 
 TEST_CASE("bond-associated: an affine motion gives every bond the imposed F, and no interior force") {
   for (int D : {2, 3}) {
-    for (const char* formulation : {kBond, kBondPoints}) {
+    for (const char* formulation : {kBond, kBondPoints, kBondConsistent}) {
       for (const char* jitter : {"0", "0.3"}) {
         const double size = D == 2 ? 2.4 : 1.6;
         testing::Environment env;
@@ -103,9 +104,12 @@ TEST_CASE("bond-associated: an affine motion gives every bond the imposed F, and
           P_error = std::max(P_error, (Pi - m.bond_integration.piola_stress.front()).norm());
         CHECK(P_error < 1e-12 * P);
         CHECK(interior > 0);
-        // On a jittered lattice the bond quadrature is not linearly consistent either
-        // (docs/verification.md, bond-associated: 0.5 at jitter 0.3, the point formulation 0.2).
-        if (std::string(jitter) == "0") CHECK(worst < 1e-10);
+        // On a jittered lattice the shares are not linearly consistent (docs/verification.md,
+        // bond-associated: 0.5 at jitter 0.3, the point formulation 0.2); the consistent
+        // weights are (theory 3.7), through the force kernel that never saw them computed.
+        const bool consistent = std::string(formulation).find("consistent") != std::string::npos;
+        if (std::string(jitter) == "0" || consistent) CHECK(worst < 1e-10);
+        if (std::string(jitter) != "0" && !consistent) CHECK(worst > 0.1);  // the miss is real
       }
     }
   }

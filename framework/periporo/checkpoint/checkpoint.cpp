@@ -140,6 +140,8 @@ void for_each_array(Model& m, Visit&& visit) {
       auto [data, n] = tensors(*field);
       visit(name, data, n);
     }
+    // Consistent weights (theory 3.7) belong to the reference they were computed on.
+    if (!b.pair_factor.empty()) visit("bond_weight_factor", b.pair_factor.data(), b.pair_factor.size());
   }
   for (std::size_t k = 0; k < m.materials.size(); ++k)
     visit("material_state_" + std::to_string(k), m.materials[k].state.data(), m.materials[k].state.size());
@@ -274,6 +276,8 @@ void restore_checkpoint(Simulation& simulation, const fs::path& file) {
     for (double w : m.bonds.weight) m.broken_bonds += w == 0.0 ? 1 : 0;
     m.formulation->bonds_changed(m);  // weights derived from the restored bonds
   }
+  if (m.on_bonds() && m.bond_failure.critical_stretch <= 0)
+    m.formulation->bonds_changed(m);  // the weights from the restored factors (theory 3.7)
   m.prepare_fields();  // operators on the restored reference and bonds (values restored above)
   m.step = info.step;
   m.time = info.time;

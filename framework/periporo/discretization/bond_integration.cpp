@@ -87,8 +87,9 @@ void compute_bond_weights(BondIntegration& b, const BondFamilies& bonds, const s
         const double nv = b.family_volume[end_point];
         return nv > 0 ? volume[end_point] * bonds.weight[entry] / nv : 0.0;
       };
-      b.weight[b.ip_of[e]] += share(i, e);
-      b.weight[b.ip_of[back]] += share(j, back);
+      const double factor = b.pair_factor.empty() ? 1.0 : b.pair_factor[p];
+      b.weight[b.ip_of[e]] += factor * share(i, e);
+      b.weight[b.ip_of[back]] += factor * share(j, back);
     }
   });
 }

@@ -10,6 +10,7 @@
 // energy of the body.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "periporo/base/types.hpp"
@@ -31,6 +32,9 @@ struct BondIntegration {
   std::vector<int> material;   // index into Model::materials
   std::vector<Size> slot;      // its position in the material's state block
   std::vector<double> weight;  // c_q (0 for a broken bond)
+  // -- per pair, optional --
+  std::vector<double> pair_factor;  // c_q / (the ends' shares): consistent weights (theory 3.7); empty: 1
+  std::string weight_report;        // one line for `check` and `run` when pair_factor is set
   std::vector<Mat3> deformation_gradient;           // F_q (plane strain: F33 = 1)
   std::vector<Mat3> previous_deformation_gradient;  // F_q at the start of the step
   std::vector<Mat3> piola_stress;                   // P_q

@@ -23,6 +23,8 @@ class CorrespondenceFormulation {
   virtual void prepare(Model& m) const = 0;
   // The bonds' weights changed (bond failure, a restored checkpoint).
   virtual void bonds_changed(Model& /*m*/) const {}
+  // The reference configuration moved (re-referencing): what was derived from it.
+  virtual void reference_changed(Model& /*m*/) const {}
   // F at every integration point from the current positions (the previous F kept).
   virtual void compute_kinematics(Model& m) const = 0;
   // L from the stresses at the integration points.

@@ -1,6 +1,9 @@
 #include "periporo/mechanics/bond_associated_correspondence.hpp"
 
+#include <cstdio>
 #include <utility>
+
+#include "periporo/discretization/consistent_bond_weights.hpp"
 
 #include "periporo/mechanics/bond_associated_force.hpp"
 #include "periporo/mechanics/deformation_gradient.hpp"
@@ -9,7 +12,14 @@
 namespace periporo {
 
 BondAssociatedCorrespondence::BondAssociatedCorrespondence(const Parameters& p)
-    : volume_(p.string("volume") == "points" ? BondVolume::points : BondVolume::bond) {}
+    : volume_(p.string("volume") == "points" ? BondVolume::points : BondVolume::bond),
+      weights_(p.string("weights") == "consistent" ? Weights::consistent : Weights::shares) {
+  if (weights_ == Weights::consistent && volume_ == BondVolume::points)
+    p.fail("weights",
+           "\"consistent\" needs volume=\"bond\": with the volume from the points the force flows through the "
+           "ends' average gradient too, and no positive weights consistent for both were found "
+           "(docs/theory.md 3.7)");
+}
 
 ParameterSchema BondAssociatedCorrespondence::schema() {
   ParameterSchema s;
@@ -18,6 +28,12 @@ ParameterSchema BondAssociatedCorrespondence::schema() {
            "F (det Fbar) with only the isochoric part from the bond (selective variant, for nearly "
            "incompressible or non-dilatant plastic flow; docs/theory.md 3.3).")
       .default_value("bond");
+  s.choice("weights", {"shares", "consistent"},
+           "The bonds' integration weights c_b: shares, the ends' shares V_i w_ij / n_i + V_j w_ji / n_j "
+           "(linearly consistent inside a regular lattice only); consistent, the positive weights closest to "
+           "them for which a uniform stress leaves no force at interior points of any point cloud (computed "
+           "once at set-up; for jittered or imported points; docs/theory.md 3.7).")
+      .default_value("shares");
   return s;
 }
 
@@ -32,7 +48,24 @@ void BondAssociatedCorrespondence::prepare(Model& m) const {
   for (auto& mat : m.materials) mat.integration_points.clear();
   for (Size q = 0; q < b.size(); ++q)
     m.materials[static_cast<Size>(b.material[q])].integration_points.push_back(static_cast<Index>(q));
+  make_weights(m);
 }
+
+void BondAssociatedCorrespondence::make_weights(Model& m) const {
+  if (weights_ != Weights::consistent) return;
+  auto& b = m.bond_integration;
+  const ConsistencyReport r = make_consistent_bond_weights(b, m.bonds, m.reference_position, m.shape_tensor_inverse,
+                                                           m.volume, m.dimension, m.horizon);
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "consistent: %zu interior points, residual %.2g -> %.2g in %d Newton and %zu CG steps, c_b / c0_b "
+                "in [%.3g, %.3g]",
+                r.interior_points, r.residual_before, r.residual_after, r.newton_steps, r.conjugate_gradient_steps,
+                r.smallest_factor, r.largest_factor);
+  b.weight_report = line;
+}
+
+void BondAssociatedCorrespondence::reference_changed(Model& m) const { make_weights(m); }
 
 void BondAssociatedCorrespondence::bonds_changed(Model& m) const {
   compute_bond_weights(m.bond_integration, m.bonds, m.volume);

@@ -12,7 +12,9 @@ namespace periporo {
 
 class BondAssociatedCorrespondence : public CorrespondenceFormulation {
  public:
-  explicit BondAssociatedCorrespondence(BondVolume volume = BondVolume::bond) : volume_(volume) {}
+  enum class Weights { shares, consistent };
+  explicit BondAssociatedCorrespondence(BondVolume volume = BondVolume::bond, Weights weights = Weights::shares)
+      : volume_(volume), weights_(weights) {}
   explicit BondAssociatedCorrespondence(const Parameters& p);
   static ParameterSchema schema();
   static const char* summary();
@@ -21,12 +23,16 @@ class BondAssociatedCorrespondence : public CorrespondenceFormulation {
   bool uses_stabilization() const override { return false; }
   void prepare(Model& m) const override;
   void bonds_changed(Model& m) const override;
+  void reference_changed(Model& m) const override;
   void compute_kinematics(Model& m) const override;
   void compute_force(Model& m) const override;
   void compute_point_stress(Model& m) const override;
 
  private:
+  void make_weights(Model& m) const;
+
   BondVolume volume_;
+  Weights weights_;
 };
 
 }  // namespace periporo

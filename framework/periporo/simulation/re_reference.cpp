@@ -19,6 +19,7 @@ double re_reference(Model& m) {
   // K^-1 and m_i from the new X, G_i from them as at set-up (a yield-reduced G_i is
   // recomputed from the material state at the next step).
   m.reference_weighted_volume = compute_shape_tensors(m);
+  m.formulation->reference_changed(m);  // what the formulation derived from X (consistent weights)
   m.set_stabilization(m.stabilization);
   std::fill(m.deformation_gradient.begin(), m.deformation_gradient.end(), Mat3::Identity());
   std::fill(m.previous_deformation_gradient.begin(), m.previous_deformation_gradient.end(), Mat3::Identity());
