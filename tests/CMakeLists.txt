@@ -54,6 +54,7 @@ periporo_test_suite(verification
   verification/test_zero_energy_growth.cpp
   verification/test_energy_ledger.cpp
   verification/test_bond_associated.cpp
+  verification/test_consistent_bond_weights.cpp
   verification/test_quadratic_patch.cpp
   verification/test_rigid_rotation.cpp
   verification/test_wave_speed.cpp

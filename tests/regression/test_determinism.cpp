@@ -27,13 +27,14 @@ const char* kLoading =
 const char* kSoil = "cohesion=\"2e3\" residual_cohesion=\"1e3\" softening_modulus=\"-1e5\" friction_angle=\"30\" "
                     "dilation_angle=\"5\" matching=\"plane_strain_non_associated\"";
 
-std::vector<double> run(int threads, bool bond_associated = false) {
+// correspondence: the attributes of <correspondence>, or empty for the point formulation.
+std::vector<double> run(int threads, const std::string& correspondence = "") {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   testing::Environment env;
   std::map<std::string, std::string> values = {
       {"spacing", "0.02"}, {"stabilization", "0.5"}, {"jitter", "0.1"}, {"end_time", "0.02"}};
-  if (bond_associated)
-    values.insert({{"correspondence", "type=\"bond_associated\""}, {"plugin", "drucker_prager"},
+  if (!correspondence.empty())
+    values.insert({{"correspondence", correspondence}, {"plugin", "drucker_prager"},
                    {"material", "drucker_prager"}, {"material_extra", kSoil}});
   Scene scene = env.build(testing::block_scene(2, values, kLoading));
   const TemporaryDirectory dir("periporo_determinism");
@@ -43,6 +44,8 @@ std::vector<double> run(int threads, bool bond_associated = false) {
   std::vector<double> state = m.displacement;
   state.insert(state.end(), m.velocity.begin(), m.velocity.end());
   for (const auto& mat : m.materials) state.insert(state.end(), mat.state.begin(), mat.state.end());
+  const auto& weights = m.bond_integration.weight;  // consistent weights: computed with deterministic sums
+  state.insert(state.end(), weights.begin(), weights.end());
   return state;
 }
 }  // namespace
@@ -60,8 +63,12 @@ TEST_CASE("one and two threads give bitwise identical results, and so do repeate
 }
 
 TEST_CASE("bond-associated plastic runs are bitwise identical on one and two threads") {
-  const auto one = run(1, true);
-  const auto two = run(2, true);
-  REQUIRE(one.size() == two.size());
-  CHECK(one == two);
+  for (const char* correspondence :
+       {"type=\"bond_associated\"", "type=\"bond_associated\" weights=\"consistent\""}) {
+    INFO(correspondence);
+    const auto one = run(1, correspondence);
+    const auto two = run(2, correspondence);
+    REQUIRE(one.size() == two.size());
+    CHECK(one == two);
+  }
 }

@@ -138,7 +138,7 @@ double energy_at(Model& m) {
 
 TEST_CASE("bond-associated: the force is -dW/du, and total force and moment vanish") {
   for (int D : {2, 3}) {
-    for (const char* formulation : {kBond, kBondPoints}) {
+    for (const char* formulation : {kBond, kBondPoints, kBondConsistent}) {
       testing::Environment env;
       Scene scene = env.build(testing::block_scene(
           D, {{"correspondence", formulation}, {"jitter", "0.3"}, {"influence", "conical"},
@@ -217,28 +217,40 @@ TEST_CASE("bond-associated: a free patch has no zero-energy modes; the point for
   // 8 x 8 points, delta = 3.015 dx, constant influence: 3 rigid modes in plane strain.
   const auto lowest = [](const std::map<std::string, std::string>& v) {
     std::map<std::string, std::string> values = {{"upper", "0.8 0.8"}, {"shear", "1e6"}, {"bulk", "2.1667e6"}};
-    values.insert(v.begin(), v.end());
+    for (const auto& [key, value] : v) values[key] = value;
     testing::Environment env;
     Scene scene = env.build(testing::block_scene(2, values));
     return patch_stiffness_eigenvalues(scene.simulation->model);
   };
   const Eigen::VectorXd bond = lowest({{"correspondence", kBond}});
   const Eigen::VectorXd points = lowest({{"correspondence", kBondPoints}});
+  // Consistent weights (theory 3.7) on a jittered patch large enough to have interior
+  // points (24 x 24), against the shares on the same points: still no soft mode.
+  const std::map<std::string, std::string> jittered = {{"upper", "2.4 2.4"}, {"jitter", "0.3"}};
+  auto with = [&](const char* formulation) {
+    auto v = jittered;
+    v["correspondence"] = formulation;
+    return v;
+  };
+  const Eigen::VectorXd consistent = lowest(with(kBondConsistent));
+  const Eigen::VectorXd shares = lowest(with(kBond));
   const Eigen::VectorXd penalty = lowest({{"stabilization", "0.5"}});
   const Eigen::VectorXd bare = lowest({{"stabilization", "0"}});
   const auto below = [](const Eigen::VectorXd& e, double limit) { return (e.array() < limit).count(); };
   INFO("lowest non-rigid eigenvalue / mu: bond " << bond(3) << ", bond with point volume " << points(3)
        << ", point C_s 0.5 " << penalty(3) << ", point C_s 0 " << bare(3) << " (" << below(bare, 0.02)
-       << " below 0.02)");
+       << " below 0.02); jittered 24 x 24: consistent weights " << consistent(3) << ", shares " << shares(3));
   // Three rigid modes in every formulation (translations and the infinitesimal rotation).
-  for (const auto* e : {&bond, &points, &penalty, &bare}) CHECK(std::abs((*e)(2)) < 1e-6 * (*e)(e->size() - 1));
+  for (const auto* e : {&bond, &points, &consistent, &shares, &penalty, &bare}) CHECK(std::abs((*e)(2)) < 1e-6 * (*e)(e->size() - 1));
   // Above them, a formulation without spurious modes starts at the patch's lowest
   // physical mode, at the same order in every consistent formulation (0.34 mu with the
   // penalty); a zero-energy mode lies orders below it (the bare point formulation: 7e-4 mu,
   // and 21 modes below 0.02 mu; prototype of docs/theory.md 3: 0.25 mu for the bond form).
   CHECK(bond(3) > 0.5 * penalty(3));
   CHECK(points(3) > 0.5 * penalty(3));
+  CHECK(consistent(3) > 0.5 * shares(3));
   CHECK(below(bond, 0.02) == 3);
+  CHECK(below(consistent, 0.5 * shares(3)) == 3);
   CHECK(below(bare, 0.02) > 3);
   CHECK(bare(3) < 0.01 * penalty(3));
 }
@@ -311,10 +323,15 @@ TEST_CASE("bond-associated: a restart from a checkpoint continues bit for bit, b
       "<boundary type=\"prescribed_displacement\" region=\"bottom\" component=\"y\" value=\"0\"/>"
       "<boundary type=\"prescribed_displacement\" region=\"bottom\" component=\"x\" value=\"0\"/>"
       "</boundary_conditions>\n";
+  // The selective variant, and consistent weights on a jittered lattice (their factors
+  // are part of the checkpoint).
+  for (const auto& [formulation, jitter, spacing] :
+       {std::tuple{kBondPoints, "0", "0.05"}, std::tuple{kBondConsistent, "0.3", "0.03"}}) {
+  INFO(formulation);
   const std::string xml = testing::block_scene(
-      2, {{"correspondence", kBondPoints}, {"plugin", "drucker_prager"}, {"material", "drucker_prager"},
-          {"bulk", "3.8e6"}, {"shear", "2.2e6"}, {"material_extra", kYieldingSoil}, {"spacing", "0.05"},
-          {"upper", "1 0.6"}},
+      2, {{"correspondence", formulation}, {"plugin", "drucker_prager"}, {"material", "drucker_prager"},
+          {"bulk", "3.8e6"}, {"shear", "2.2e6"}, {"material_extra", kYieldingSoil}, {"spacing", spacing},
+          {"upper", "1 0.6"}, {"jitter", jitter}},
       loading);
   testing::Environment env;
   Scene first = env.build(xml);
@@ -323,6 +340,9 @@ TEST_CASE("bond-associated: a restart from a checkpoint continues bit for bit, b
   first.simulation->integrator->initialize(m);
   for (int n = 0; n < 200; ++n) first.simulation->integrator->step(m, dt);
   REQUIRE(yielded_bonds(m) > 0);  // plastic bond states are part of what is restored
+  const auto& factor = m.bond_integration.pair_factor;  // consistent weights: really corrected
+  if (formulation == kBondConsistent)
+    REQUIRE(std::any_of(factor.begin(), factor.end(), [](double f) { return std::abs(f - 1) > 0.1; }));
   const TemporaryDirectory scratch("periporo_bond_associated");
   write_checkpoint(*first.simulation, xml, scratch.path() / "checkpoint.h5");
   Scene second = env.build(xml);
@@ -336,6 +356,8 @@ TEST_CASE("bond-associated: a restart from a checkpoint continues bit for bit, b
   CHECK(r.velocity == m.velocity);
   CHECK(r.materials[0].state == m.materials[0].state);
   CHECK(r.bond_integration.piola_stress == m.bond_integration.piola_stress);
+  CHECK(r.bond_integration.weight == m.bond_integration.weight);
+  }
 }
 
 TEST_CASE("bond-associated: a geostatic initial stress is set on every bond at its midpoint") {
