@@ -19,10 +19,13 @@ export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/scripts/lsan.supp:print_s
 # than 5 minutes each, and their code (stages, events, contact, the split stabilisation,
 # the landslide output and measures) has its own small tests; the saturated example 1 in
 # its drained limit (2 min under the sanitizers) runs no pore-fluid code that the small
-# pore-fluid tests do not. They are left to the plain
-# test run to keep CI near 20 minutes. PERIPORO_SANITIZE_ALL=1 runs them too.
+# pore-fluid tests do not; Terzaghi's and Mandel's problems (8 and 4 minutes under the
+# sanitizers: thousands of sub-cycled steps at three resolutions) run the same flow,
+# coupling and boundary code as the Darcy patch, closed-body, undrained, restart and
+# failed-step tests, which stay. They are left to the plain test run to keep CI near 30
+# minutes. PERIPORO_SANITIZE_ALL=1 runs them too.
 if [ "${PERIPORO_SANITIZE_ALL:-0}" = 1 ]; then
   ctest --output-on-failure -j "$(nproc)" "$@"
 else
-  ctest --output-on-failure -j "$(nproc)" -E "example 1: peak near|Sainte-Monique|drained limit carries" "$@"
+  ctest --output-on-failure -j "$(nproc)" -E "example 1: peak near|Sainte-Monique|drained limit carries|Terzaghi's consolidation|Mandel's problem" "$@"
 fi

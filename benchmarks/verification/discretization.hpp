@@ -13,6 +13,8 @@ inline std::string formulation_xml(const Case& c) {
     return "  <stabilization coefficient=\"" + number(c.stabilization) + "\" yielding_factor=\"" +
            number(c.yielding_factor) + "\"/>\n";
   if (c.formulation == "bond_associated_points") return "  <correspondence type=\"bond_associated\" volume=\"points\"/>\n";
+  if (c.formulation == "bond_associated_consistent")
+    return "  <correspondence type=\"bond_associated\" weights=\"consistent\"/>\n";
   return "  <correspondence type=\"" + c.formulation + "\"/>\n";
 }
 

@@ -6,7 +6,8 @@
 // usage: verification_study [PROBLEM ...] [--quick] [--csv FILE]
 //        verification_study PROBLEM --single RESOLUTION [--ratio M] [--stabilization C]
 //                           [--influence W] [--jitter J] [--poisson NU] [--safety S]
-//                           [--yielding-factor F] [--formulation point|bond_associated|bond_associated_points]
+//                           [--yielding-factor F] [--formulation point|bond_associated|bond_associated_points|
+//                                         bond_associated_consistent]
 //                           [--soil-strength-footing]
 //   PROBLEM: cantilever lame_cylinder hill_cylinder strip_footing geostatic_column
 //            wave_speed (default: all); --quick: the coarse levels only; --single: one
