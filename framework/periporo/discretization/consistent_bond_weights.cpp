@@ -175,7 +175,8 @@ Size solve_newton_system(const Constraints& A, const std::vector<double>& c, con
   std::vector<double> r = rhs, p = rhs;
   double rr = dot(r, r);
   const double stop = tolerance * tolerance * rr;
-  const Size limit = 20000;
+  // About 17 sqrt(unknowns) were needed on 0.3-jittered blocks up to 10^4 points.
+  const Size limit = 50 * static_cast<Size>(std::sqrt(static_cast<double>(rhs.size()))) + 100;
   Size it = 0;
   while (rr > stop && it < limit) {
     const std::vector<double> Hp = apply(p);
@@ -233,7 +234,8 @@ ConsistencyReport make_consistent_bond_weights(BondIntegration& pairs, const Bon
   };
   double phi = weights_at(lambda, c), previous = 0;
   bool converged = false;
-  for (int step = 0; step < 60; ++step) {
+  int stalled = 0;  // Newton steps in a row that did not lower the residual by 10 %
+  for (int step = 0; step < 60 && stalled < 5; ++step) {
     const std::vector<double> gradient = A.apply(c);
     const double residual = A.worst(gradient, volume, horizon);
     if (step == 0) report.residual_before = residual;
@@ -243,6 +245,7 @@ ConsistencyReport make_consistent_bond_weights(BondIntegration& pairs, const Bon
       converged = true;
       break;
     }
+    stalled = step > 0 && residual > 0.9 * previous ? stalled + 1 : 0;
     previous = residual;
     std::vector<double> rhs(gradient.size()), direction;
     for (Size k = 0; k < rhs.size(); ++k) rhs[k] = -gradient[k];
