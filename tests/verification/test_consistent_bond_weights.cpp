@@ -63,14 +63,23 @@ TEST_CASE("consistent weights: the divergence is the adjoint of the bond gradien
     std::vector<double> field(m.point_count() * static_cast<Size>(D)), x(m.bond_integration.pair_count());
     for (double& f : field) f = u(rng);
     for (double& v : x) v = u(rng);
-    // <A x, f> = <x, A^T f> for random x and f.
-    const std::vector<double> Ax = bond_divergence(g, x), ATf = bond_gradient_trace(g, field);
-    const double left = std::inner_product(Ax.begin(), Ax.end(), field.begin(), 0.0);
-    const double right = std::inner_product(x.begin(), x.end(), ATf.begin(), 0.0);
-    double scale = 0;
-    for (Size k = 0; k < Ax.size(); ++k) scale += std::abs(Ax[k] * field[k]);
-    INFO("D=" << D << ": <A x, f> " << left << ", <x, A^T f> " << right);
-    CHECK(std::abs(left - right) < 1e-12 * scale);
+    // <A x, f> = <x, A^T f> for random x and f; also with weights made unequal in the
+    // two directions of a bond (w_ij != w_ji, as between points of different volumes,
+    // which the lattices here do not have).
+    BondFamilies unequal = m.bonds;
+    for (double& w : unequal.weight) w *= 1 + 0.3 * u(rng);
+    for (const BondFamilies* bonds : {&m.bonds, static_cast<const BondFamilies*>(&unequal)}) {
+      BondGeometry h = g;
+      h.bonds = bonds;
+      const std::vector<double> Ax = bond_divergence(h, x), ATf = bond_gradient_trace(h, field);
+      const double left = std::inner_product(Ax.begin(), Ax.end(), field.begin(), 0.0);
+      const double right = std::inner_product(x.begin(), x.end(), ATf.begin(), 0.0);
+      double scale = 0;
+      for (Size k = 0; k < Ax.size(); ++k) scale += std::abs(Ax[k] * field[k]);
+      INFO("D=" << D << (bonds == &unequal ? ", unequal weights" : "") << ": <A x, f> " << left << ", <x, A^T f> "
+                << right);
+      CHECK(std::abs(left - right) < 1e-12 * scale);
+    }
     // A^T of an affine field G X + c is tr G on every bond (F_b reproduces affine motions).
     Mat3 G = Mat3::Zero();
     G.topLeftCorner(D, D) = Mat3::Random().topLeftCorner(D, D);
