@@ -108,22 +108,28 @@ TEST_CASE("the time step estimate is 0.3-0.6 of the exact linear limit, which ho
   struct Setting {
     int dimension, cells;
     const char* formulation;
+    double jitter;
   };
-  for (const Setting& s : {Setting{2, 10, "point"}, Setting{2, 10, "bond_associated"}, Setting{3, 5, "point"},
-                           Setting{3, 5, "bond_associated"}}) {
+  // Consistent weights (theory 3.7) raise some bonds' weights by up to 2.2 (2D): the
+  // estimate, which does not see them, must keep a margin on the jittered block. A 0.3
+  // jitter alone raises the ratio to 0.685 with the shares (0.686 with consistent
+  // weights), so jittered blocks get the window 0.3-0.75.
+  for (const Setting& s : {Setting{2, 10, "point", 0}, Setting{2, 10, "bond_associated", 0}, Setting{3, 5, "point", 0},
+                           Setting{3, 5, "bond_associated", 0}, Setting{2, 20, "bond_associated_consistent", 0.3}, Setting{2, 20, "bond_associated", 0.3}}) {
     StabilityCase c;
     c.dimension = s.dimension;
     c.cells = s.cells;
     c.steps = 400;
     c.discretization.formulation = s.formulation;
+    c.discretization.jitter = s.jitter;
     const StepLimit limit = linear_time_step_limit(c, 200);
     const double ratio = limit.estimate / limit.power_iteration;
     const std::string below = run_at_factor(c, 0.9 / ratio), above = run_at_factor(c, 1.1 / ratio);
-    INFO(s.dimension << "D " << s.formulation << ": estimate " << limit.estimate << " s, 2/omega_max "
+    INFO(s.dimension << "D " << s.formulation << " jitter " << s.jitter << ": estimate " << limit.estimate << " s, 2/omega_max "
                      << limit.power_iteration << " s, ratio " << ratio << "; at 0.9x: '" << below
                      << "'; at 1.1x: '" << above << "'");
     CHECK(ratio > 0.3);
-    CHECK(ratio < 0.6);
+    CHECK(ratio < (s.jitter > 0 ? 0.75 : 0.6));
     CHECK(below.empty());
     CHECK(!above.empty());
   }
