@@ -68,34 +68,36 @@ struct Terzaghi {
   }
 };
 
+// A number as scene text, to the last digit (a scene must carry exactly the value the test uses).
+inline std::string exact_text(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
 inline std::string terzaghi_scene(const Terzaghi& t, int N, bool reflect) {
   const double dx = 1.0 / N, layer = 3 * dx;
-  auto num = [](double v) {
-    std::ostringstream s;
-    s.precision(17);
-    s << v;
-    return s.str();
-  };
   const std::string face_top = reflect ? " face_point=\"0 2\" face_normal=\"0 1\"" : "";
   const std::string face_bottom = reflect ? " face_point=\"0 0\" face_normal=\"0 -1\"" : "";
   const std::string extra =
       "<regions>\n"
       " <region name=\"drained_top\"><box lower=\"-1 2\" upper=\"2 3\"/></region>\n"
       " <region name=\"drained_bottom\"><box lower=\"-1 -1\" upper=\"2 0\"/></region>\n"
-      " <region name=\"top\"><box lower=\"-1 " + num(2 + layer - dx) + "\" upper=\"2 3\"/></region>\n"
-      " <region name=\"bottom\"><box lower=\"-1 -1\" upper=\"2 " + num(-layer + dx) + "\"/></region>\n"
+      " <region name=\"top\"><box lower=\"-1 " + exact_text(2 + layer - dx) + "\" upper=\"2 3\"/></region>\n"
+      " <region name=\"bottom\"><box lower=\"-1 -1\" upper=\"2 " + exact_text(-layer + dx) + "\"/></region>\n"
       "</regions>\n<boundary_conditions>\n"
       " <boundary type=\"prescribed_displacement\" region=\"all\" component=\"x\" value=\"0\"/>\n"
-      " <boundary type=\"traction\" region=\"top\" traction=\"0 -" + num(t.load) + "\"/>\n"
-      " <boundary type=\"traction\" region=\"bottom\" traction=\"0 " + num(t.load) + "\"/>\n"
+      " <boundary type=\"traction\" region=\"top\" traction=\"0 -" + exact_text(t.load) + "\"/>\n"
+      " <boundary type=\"traction\" region=\"bottom\" traction=\"0 " + exact_text(t.load) + "\"/>\n"
       " <boundary type=\"pore_pressure\" region=\"drained_top\" pressure=\"0\"" + face_top + "/>\n"
       " <boundary type=\"pore_pressure\" region=\"drained_bottom\" pressure=\"0\"" + face_bottom + "/>\n"
       "</boundary_conditions>\n";
   return fluid_block_scene(
-      2, {{"spacing", num(dx)}, {"lower", "0 " + num(-layer)}, {"upper", "1 " + num(2 + layer)},
-          {"bulk", num(t.bulk)}, {"shear", num(t.shear)}, {"density", "20"},
+      2, {{"spacing", exact_text(dx)}, {"lower", "0 " + exact_text(-layer)}, {"upper", "1 " + exact_text(2 + layer)},
+          {"bulk", exact_text(t.bulk)}, {"shear", exact_text(t.shear)}, {"density", "20"},
           {"damping", "damping=\"mass\" damping_coefficient=\"3440\""},
-          {"field", "permeability=\"" + num(t.mobility() * 1e-3) + "\" biot_modulus=\"" + num(t.biot_modulus) + "\""},
+          {"field", "permeability=\"" + exact_text(t.mobility() * 1e-3) + "\" biot_modulus=\"" + exact_text(t.biot_modulus) + "\""},
           {"extra", extra}});
 }
 

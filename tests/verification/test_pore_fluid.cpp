@@ -27,6 +27,7 @@
 
 using namespace periporo;
 using periporo::testing::fluid_block_scene;
+using periporo::testing::exact_text;
 
 namespace {
 
@@ -488,19 +489,13 @@ TEST_CASE("the saturated example 1 in its drained limit carries the load of the 
   // against the same scene without the fluid. C_s = 0.5 (no softening), so that the
   // comparison does not depend on where a band happens to form.
   const double dx = 0.05, layer = 2 * 3.015 * dx;
-  auto number = [](double v) {
-    std::ostringstream s;
-    s.precision(17);
-    s << v;
-    return s.str();
-  };
   SceneOptions options;
-  options.overrides = {"discretization.spacing=" + number(dx), "integrator.end_time=0.525",
+  options.overrides = {"discretization.spacing=" + exact_text(dx), "integrator.end_time=0.525",
                        "stabilization.coefficient=0.5",
-                       "bodies/body[specimen]/box.lower=0 " + number(-layer),
-                       "bodies/body[specimen]/box.upper=1 " + number(2 + layer),
-                       "regions/region[left_side]/box.upper=" + number(dx) + " 2",
-                       "regions/region[right_side]/box.lower=" + number(1 - dx) + " 0",
+                       "bodies/body[specimen]/box.lower=0 " + exact_text(-layer),
+                       "bodies/body[specimen]/box.upper=1 " + exact_text(2 + layer),
+                       "regions/region[left_side]/box.upper=" + exact_text(dx) + " 2",
+                       "regions/region[right_side]/box.lower=" + exact_text(1 - dx) + " 0",
                        "parameters.permeability=1.75e-8"};
   const auto file = std::filesystem::path(PERIPORO_SOURCE_DIR) / "examples/shear_bands/shear_bands_saturated.xml";
   std::ifstream in(file);
@@ -621,31 +616,25 @@ struct Mandel {
 std::vector<double> mandel_centre_pressure(int N, const std::vector<double>& times) {
   const Mandel problem;
   const double dx = 1.0 / N;
-  auto num = [](double v) {
-    std::ostringstream s;
-    s.precision(17);
-    s << v;
-    return s.str();
-  };
   // Quasi-static: density 20, mass damping near critical for the first axial mode
   // (2 omega_1 = pi c_p / h with the undrained P-wave speed 1378 m/s and h = 1 m).
   const std::string extra =
       "<regions>\n"
-      " <region name=\"platen\"><box lower=\"-2 " + num(1 - dx) + "\" upper=\"2 2\"/></region>\n"
-      " <region name=\"symmetry\"><box lower=\"-2 -1\" upper=\"2 " + num(dx) + "\"/></region>\n"
-      " <region name=\"left\"><box lower=\"-2 -1\" upper=\"" + num(-1 + dx) + " 2\"/></region>\n"
-      " <region name=\"right\"><box lower=\"" + num(1 - dx) + " -1\" upper=\"2 2\"/></region>\n"
+      " <region name=\"platen\"><box lower=\"-2 " + exact_text(1 - dx) + "\" upper=\"2 2\"/></region>\n"
+      " <region name=\"symmetry\"><box lower=\"-2 -1\" upper=\"2 " + exact_text(dx) + "\"/></region>\n"
+      " <region name=\"left\"><box lower=\"-2 -1\" upper=\"" + exact_text(-1 + dx) + " 2\"/></region>\n"
+      " <region name=\"right\"><box lower=\"" + exact_text(1 - dx) + " -1\" upper=\"2 2\"/></region>\n"
       "</regions>\n<boundary_conditions>\n"
-      " <boundary type=\"rigid_platen\" region=\"platen\" component=\"y\" force=\"" + num(-2 * problem.F) + "\"/>\n"
+      " <boundary type=\"rigid_platen\" region=\"platen\" component=\"y\" force=\"" + exact_text(-2 * problem.F) + "\"/>\n"
       " <boundary type=\"prescribed_displacement\" region=\"symmetry\" component=\"y\" value=\"0\"/>\n"
       " <boundary type=\"pore_pressure\" region=\"left\" pressure=\"0\"/>\n"
       " <boundary type=\"pore_pressure\" region=\"right\" pressure=\"0\"/>\n"
       "</boundary_conditions>\n";
   testing::Environment env;
   Scene scene = env.build(fluid_block_scene(
-      2, {{"spacing", num(dx)}, {"lower", "-1 0"}, {"upper", "1 1"}, {"bulk", num(problem.K)}, {"shear", num(problem.G)},
+      2, {{"spacing", exact_text(dx)}, {"lower", "-1 0"}, {"upper", "1 1"}, {"bulk", exact_text(problem.K)}, {"shear", exact_text(problem.G)},
           {"density", "20"}, {"damping", "damping=\"mass\" damping_coefficient=\"4330\""},
-          {"field", "permeability=\"" + num(problem.mobility() * 1e-3) + "\" biot_modulus=\"" + num(problem.M) + "\""},
+          {"field", "permeability=\"" + exact_text(problem.mobility() * 1e-3) + "\" biot_modulus=\"" + exact_text(problem.M) + "\""},
           {"extra", extra}}));
   Simulation& sim = *scene.simulation;
   Model& m = sim.model;
