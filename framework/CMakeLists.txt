@@ -45,6 +45,7 @@ add_library(periporo_core SHARED
   periporo/scene/material_point_file.cpp
   periporo/plugin/plugin_loader.cpp
   periporo/checkpoint/checkpoint.cpp
+  periporo/checkpoint/global_layout.cpp
   periporo/distributed/communicator.cpp
   periporo/distributed/decomposition.cpp
   periporo/distributed/first_bad_point.cpp

@@ -47,6 +47,7 @@ periporo_test_suite(unit
   unit/test_scene_parameters.cpp
   unit/test_expression.cpp
   unit/test_landslide_measures.cpp
+  unit/test_global_layout.cpp
   unit/test_decomposition.cpp)
 periporo_test_suite(verification
   verification/test_affine_patch.cpp

@@ -170,8 +170,6 @@ int run_command(const RunOptions& options) {
   Scene scene;
   const bool restarting = !options.restart.empty();
   const Communicator& comm = Communicator::world();
-  if (restarting && comm.distributed())
-    return input_error("--restart does not run on several ranks yet (docs/parallel.md): restart on one rank");
   fs::path dir = options.output_directory.empty()
                      ? fs::path(fs::path(options.scene).stem().string() + "_results")
                      : fs::path(options.output_directory);
@@ -191,8 +189,13 @@ int run_command(const RunOptions& options) {
   std::string problem;
   FolderLock lock;
   if (restarting) {
-    problem = not_the_runs_folder(dir, scene.text);
-    if (!problem.empty() || !lock.acquire(dir, problem)) return input_error(problem);
+    // Rank 0 checks and locks the folder; the others wait for its verdict.
+    bool ready = true;
+    if (reporter()) {
+      problem = not_the_runs_folder(dir, scene.text);
+      ready = problem.empty() && lock.acquire(dir, problem);
+    }
+    if (comm.any(!ready)) return input_error(problem);
   } else {
     // Rank 0 prepares the folder; the others wait for its verdict.
     const std::vector<std::string> files = files_of(*scene.simulation);
@@ -275,11 +278,11 @@ int run_command(const RunOptions& options) {
   progress.finish();
   if (stopped) {
     if (!restarting && sim.stage_reports.size() < sim.stages.size()) {  // stages are not checkpointed
-      std::cerr << "periporo: stopped by signal " << stopped << " during stage '"
+      if (reporter()) std::cerr << "periporo: stopped by signal " << stopped << " during stage '"
                 << sim.stages[sim.stage_reports.size()].name << "' (t = " << sim.model.time
                 << " s); no checkpoint is written before the main run begins: run the scene again (--overwrite reuses this folder)\n";
     } else {
-      std::cerr << "periporo: stopped by signal " << stopped << " at step " << sim.model.step << " (t = "
+      if (reporter()) std::cerr << "periporo: stopped by signal " << stopped << " at step " << sim.model.step << " (t = "
                 << sim.model.time << " s); checkpoint " << (dir / sim.checkpoint.file).string()
                 << " written; continue with --restart\n";
     }

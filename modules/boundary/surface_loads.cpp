@@ -12,6 +12,7 @@
 #include "periporo/base/registry.hpp"
 #include "periporo/base/tensor.hpp"
 #include "periporo/base/time_function.hpp"
+#include "periporo/distributed/communicator.hpp"
 #include "periporo/interfaces/boundary_condition.hpp"
 #include "periporo/simulation/model.hpp"
 #include "periporo/simulation/setup_context.hpp"
@@ -128,15 +129,18 @@ class Pressure final : public SurfaceLoad {
       lo = std::min(lo, s);
       hi = std::max(hi, s);
     }
+    // The whole layer's extent on several ranks (each holds a part of it; collective).
+    const Communicator& comm = Communicator::world();
+    lo = comm.min(lo);
+    hi = comm.max(hi);
     if (centre_ && parameters_.has("radius")) {
       // The layer thickness that makes the total load exact: sum V / surface area.
-      double volume = 0;
-      for (Index i : points_) volume += m.volume[i];
+      const double volume = m.region_sum(points_, [&](Index i) { return Vec3(m.volume[i], 0, 0); }).x();
       const double R = parameters_.real("radius");
       const double area = m.dimension == 2 ? 2 * M_PI * R : 4 * M_PI * R * R;
       thickness_ = volume / area;
       if (std::abs(thickness_ - m.spacing) > 0.5 * m.spacing)
-        parameters_.fail("region", "holds " + std::to_string(points_.size()) +
+        parameters_.fail("region", "holds " + std::to_string(m.region_size(points_)) +
                                        " points, not one layer of a complete ring of radius " +
                                        std::to_string(R) + " m (effective thickness " +
                                        std::to_string(thickness_) + " m against a spacing of " +

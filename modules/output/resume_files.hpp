@@ -66,7 +66,12 @@ inline int next_piece_index(const std::filesystem::path& folder, const std::stri
     if (name.size() <= prefix.size() + 1 + extension.size() || name.compare(0, prefix.size() + 1, prefix + "_") != 0 ||
         name.compare(name.size() - extension.size(), extension.size(), extension) != 0)
       continue;
-    const std::string number = name.substr(prefix.size() + 1, digits);
+    std::string number = name.substr(prefix.size() + 1, digits);
+    // A piece of a distributed snapshot, PREFIX_NNNNNN_pR.EXTENSION, counts as NNNNNN.
+    const std::size_t piece = number.find("_p");
+    if (piece != std::string::npos && piece + 2 < number.size() &&
+        number.find_first_not_of("0123456789", piece + 2) == std::string::npos)
+      number.resize(piece);
     if (number.empty() || number.size() > 9 || number.find_first_not_of("0123456789") != std::string::npos) continue;
     next = std::max(next, std::stoi(number) + 1);
   }

@@ -14,6 +14,7 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -65,18 +66,18 @@ class VtkSeries final : public FieldListOutput {
   // the checkpoint is overwritten, even if the collection was lost.
   void resume(const std::filesystem::path& directory, const Model& m) override {
     directory_ = directory;
-    std::ifstream in(directory_ / (name_ + ".pvd"));
-    if (!in) throw RunError("restart: cannot read " + (directory_ / (name_ + ".pvd")).string());
-    for (std::string line; std::getline(in, line);) {
-      const auto t = line.find("timestep=\""), f = line.find("file=\"");
-      if (t == std::string::npos || f == std::string::npos) continue;
-      const double time = std::stod(line.substr(t + 10));
-      const std::string file = line.substr(f + 6, line.find('"', f + 6) - f - 6);
-      const bool ours = file.find("..") == std::string::npos && file.rfind(name_ + "/", 0) == 0;
-      if (time <= m.time) entries_.push_back({time, file});
-      else if (ours) std::filesystem::remove(directory_ / file);
-    }
-    next_index_ = next_piece_index(directory_ / name_, name_, ".vtu");
+    // Rank 0 alone edits the folder; every rank numbers its next pieces from its verdict.
+    const Communicator& comm = Communicator::world();
+    std::string failure;
+    if (comm.rank() == 0) try {
+        reload_collection(m);
+      } catch (const RunError& e) {
+        failure = e.what();
+      }
+    if (comm.any(!failure.empty())) stop_every_rank(failure);
+    std::vector<double> next{static_cast<double>(next_index_)};
+    comm.broadcast(next);
+    next_index_ = static_cast<int>(next[0]);
   }
 
   void write(const Model& m) override {
@@ -107,6 +108,37 @@ class VtkSeries final : public FieldListOutput {
   }
 
  private:
+  void reload_collection(const Model& m) {
+    std::ifstream in(directory_ / (name_ + ".pvd"));
+    if (!in) throw RunError("restart: cannot read " + (directory_ / (name_ + ".pvd")).string());
+    for (std::string line; std::getline(in, line);) {
+      const auto t = line.find("timestep=\""), f = line.find("file=\"");
+      if (t == std::string::npos || f == std::string::npos) continue;
+      const double time = std::stod(line.substr(t + 10));
+      const std::string file = line.substr(f + 6, line.find('"', f + 6) - f - 6);
+      const bool ours = file.find("..") == std::string::npos && file.rfind(name_ + "/", 0) == 0;
+      if (time <= m.time) entries_.push_back({time, file});
+      else if (ours) remove_snapshot(directory_ / file);
+    }
+    next_index_ = std::max(next_piece_index(directory_ / name_, name_, ".vtu"),
+                           next_piece_index(directory_ / name_, name_, ".pvtu"));
+  }
+
+  // A snapshot the restarted run redoes: its .vtu, or its .pvtu and the pieces it names
+  // (on however many ranks the interrupted run had).
+  static void remove_snapshot(const std::filesystem::path& file) {
+    if (file.extension() == ".pvtu") {
+      const std::string stem = file.stem().string() + "_p";
+      std::error_code ec;
+      std::vector<std::filesystem::path> pieces;
+      for (const auto& entry : std::filesystem::directory_iterator(file.parent_path(), ec))
+        if (entry.path().filename().string().rfind(stem, 0) == 0 && entry.path().extension() == ".vtu")
+          pieces.push_back(entry.path());
+      for (const auto& p : pieces) std::filesystem::remove(p);
+    }
+    std::filesystem::remove(file);
+  }
+
   static std::string piece_name(const std::string& stem, int rank) {
     return stem + "_p" + std::to_string(rank) + ".vtu";
   }

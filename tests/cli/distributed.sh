@@ -5,7 +5,8 @@
 # coarse example 2 on 2 and 3, and a 3D bar with bond failure on 2, 3 and 4. An
 # instability on several ranks stops every rank with exit 1, names the point a one-rank
 # run names, and leaves the last good state; what does not run on several ranks yet is
-# refused with exit 2.
+# refused with exit 2. A run stopped on some number of ranks writes the one-rank
+# checkpoint and continues on another number of ranks as if never stopped.
 set -u
 exe=$1 src=$2 mpiexec=$3
 work=$(mktemp -d)
@@ -71,6 +72,34 @@ same_as_one_rank bar "$src/tests/cli/scenes/distributed_fracture_3d.xml" \
 # cascade (a rank that stopped the rounds early would hang the others: the timeout).
 same_as_one_rank fragments "$src/tests/cli/scenes/distributed_fragments.xml" \
   "points/points_000000.csv points/points_000001.csv" "2 3 4"
+
+# Checkpoints (docs/parallel.md): restarted_elsewhere NAME SCENE STEP FROM TO "FILES"
+# [ARGS...] stops SCENE after STEP on one rank and on FROM ranks by SIGTERM: the two
+# checkpoints must be the same file, byte for byte; the FROM-rank run, restarted on TO
+# ranks, must end with FILES of the uninterrupted one-rank run ($work/${NAME}1).
+restarted_elsewhere() {
+  local name=$1 scene=$2 step=$3 from=$4 to=$5 files=$6
+  shift 6
+  local one=$work/${name}_stopped1 many=$work/${name}_stopped$from
+  PERIPORO_TEST_STOP_AFTER_STEPS=$step "$exe" run "$scene" -o "$one" --quiet "$@" 2> /dev/null
+  [ $? = 143 ] || fail "$name: one rank stopped by SIGTERM: not exit 143"
+  PERIPORO_TEST_STOP_AFTER_STEPS=$step ranks "$from" "$exe" run "$scene" -o "$many" --quiet --threads 1 "$@" > /dev/null 2>&1
+  [ $? = 143 ] || fail "$name: $from ranks stopped by SIGTERM: not exit 143"
+  cmp -s "$one/checkpoint.h5" "$many/checkpoint.h5" || fail "$name: the checkpoint of $from ranks differs from one rank's"
+  ranks "$to" "$exe" run "$scene" --restart "$many/checkpoint.h5" --quiet --threads 1 "$@" ||
+    fail "$name: the $from-rank checkpoint restarted on $to ranks: exit $?"
+  for f in $files; do
+    cmp -s "$work/${name}1/$f" "$many/$f" || fail "$name: $f after a restart on $to ranks differs from the uninterrupted run's"
+  done
+  echo "$name: stopped after step $step on $from ranks (the one-rank checkpoint, byte for byte), restarted on $to: $files identical"
+}
+restarted_elsewhere slope "$slope" 40 2 3 "$files"
+last=$(grep -Eo 'file="[^"]+"' "$work/slope_stopped2/snapshots.pvd" | tail -n 1 | sed -E 's/file="([^"]+)"/\1/')
+[ -f "$work/slope_stopped2/${last%.pvtu}_p2.vtu" ] || fail "slope: the restarted run on 3 ranks wrote no third piece"
+restarted_elsewhere bar "$src/tests/cli/scenes/distributed_fracture_3d.xml" 100 2 3 \
+  "points/points_000000.csv points/points_000001.csv energy.csv"
+restarted_elsewhere fragments "$src/tests/cli/scenes/distributed_fragments.xml" 150 3 2 \
+  "points/points_000000.csv points/points_000001.csv"
 
 # An instability: exit 1 on every rank, the same point as on one rank, the last good state written.
 one=$("$exe" run "$scene" -o "$work/u1" --quiet --set integrator.time_step=0.004 2>&1)

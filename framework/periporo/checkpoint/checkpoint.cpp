@@ -12,6 +12,9 @@
 
 #include "periporo/base/error.hpp"
 #include "periporo/base/version.hpp"
+#include "periporo/checkpoint/global_layout.hpp"
+#include "periporo/distributed/communicator.hpp"
+#include "periporo/distributed/first_bad_point.hpp"
 #include "periporo/mechanics/bond_failure.hpp"
 #include "periporo/simulation/simulation.hpp"
 
@@ -59,7 +62,11 @@ std::string read_string(hid_t object, const std::string& name, const fs::path& p
 void write_doubles(hid_t file, const std::string& name, const double* data, std::size_t n) {
   const hsize_t dims[1] = {static_cast<hsize_t>(n)};
   Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);
-  Handle set(H5Dcreate2(file, name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  // No modification times: the same state gives the same file, byte for byte, on any
+  // number of ranks (a test compares them).
+  Handle properties(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  check(H5Pset_obj_track_times(properties.get(), 0), "set dataset properties");
+  Handle set(H5Dcreate2(file, name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, properties.get(), H5P_DEFAULT),
              H5Dclose);
   if (!set.ok()) throw RunError("checkpoint: cannot create dataset " + name);
   if (n > 0) check(H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
@@ -110,27 +117,29 @@ std::string read_string(hid_t file, const std::string& name, const fs::path& pat
 
 void write_number(hid_t file, const std::string& name, double value) { write_doubles(file, name, &value, 1); }
 
-// Every per-point array of the model that the step reads, by name.
+// Every array of the model that the step reads, by name, with what its entries belong to
+// (checkpoint/global_layout.hpp): visit(name, data, size, entity, material).
 template <class Visit>
 void for_each_array(Model& m, Visit&& visit) {
   auto tensors = [](std::vector<Mat3>& v) { return std::pair<double*, std::size_t>(v.data()->data(), 9 * v.size()); };
+  const auto per_point = [&](const char* name, std::vector<double>& v) { visit(name, v.data(), v.size(), Entity::point, 0); };
   // The reference geometry too: a stage may have re-referenced the body.
-  visit("reference_position", m.reference_position.data(), m.reference_position.size());
-  visit("shape_tensor_inverse", m.shape_tensor_inverse.data(), m.shape_tensor_inverse.size());
-  visit("reference_weighted_volume", m.reference_weighted_volume.data(), m.reference_weighted_volume.size());
-  visit("elastic_stabilization_modulus", m.elastic_stabilization_modulus.data(), m.elastic_stabilization_modulus.size());
-  visit("stabilization_modulus", m.stabilization_modulus.data(), m.stabilization_modulus.size());
-  visit("displacement", m.displacement.data(), m.displacement.size());
-  visit("velocity", m.velocity.data(), m.velocity.size());
-  visit("acceleration", m.acceleration.data(), m.acceleration.size());
-  visit("position", m.position.data(), m.position.size());
-  visit("force_density", m.force_density.data(), m.force_density.size());
-  visit("body_force", m.body_force.data(), m.body_force.size());
+  per_point("reference_position", m.reference_position);
+  per_point("shape_tensor_inverse", m.shape_tensor_inverse);
+  per_point("reference_weighted_volume", m.reference_weighted_volume);
+  per_point("elastic_stabilization_modulus", m.elastic_stabilization_modulus);
+  per_point("stabilization_modulus", m.stabilization_modulus);
+  per_point("displacement", m.displacement);
+  per_point("velocity", m.velocity);
+  per_point("acceleration", m.acceleration);
+  per_point("position", m.position);
+  per_point("force_density", m.force_density);
+  per_point("body_force", m.body_force);
   for (auto [name, field] : {std::pair<const char*, std::vector<Mat3>*>{"deformation_gradient", &m.deformation_gradient},
                              {"previous_deformation_gradient", &m.previous_deformation_gradient},
                              {"piola_stress", &m.piola_stress}}) {
     auto [data, n] = tensors(*field);
-    visit(name, data, n);
+    visit(name, data, n, Entity::point, 0);
   }
   if (m.on_bonds()) {
     auto& b = m.bond_integration;
@@ -138,16 +147,32 @@ void for_each_array(Model& m, Visit&& visit) {
                                {"previous_bond_deformation_gradient", &b.previous_deformation_gradient},
                                {"bond_piola_stress", &b.piola_stress}}) {
       auto [data, n] = tensors(*field);
-      visit(name, data, n);
+      visit(name, data, n, Entity::integration_point, 0);
     }
     // Consistent weights (theory 3.7) belong to the reference they were computed on.
-    if (!b.pair_factor.empty()) visit("bond_weight_factor", b.pair_factor.data(), b.pair_factor.size());
+    if (!b.pair_factor.empty()) visit("bond_weight_factor", b.pair_factor.data(), b.pair_factor.size(), Entity::pair, 0);
   }
   for (std::size_t k = 0; k < m.materials.size(); ++k)
-    visit("material_state_" + std::to_string(k), m.materials[k].state.data(), m.materials[k].state.size());
-  if (m.bond_failure.critical_stretch > 0) visit("bond_weight", m.bonds.weight.data(), m.bonds.weight.size());
+    visit("material_state_" + std::to_string(k), m.materials[k].state.data(), m.materials[k].state.size(),
+          Entity::material_slot, k);
+  if (m.bond_failure.critical_stretch > 0)
+    visit("bond_weight", m.bonds.weight.data(), m.bonds.weight.size(), Entity::bond, 0);
   for (auto& [name, field] : m.extra_fields)
-    if (field.state) visit("field_" + name, field.values.data(), field.values.size());
+    if (field.state) visit("field_" + name, field.values.data(), field.values.size(), Entity::point, 0);
+}
+
+// Per-point arrays whose size the restore takes from the checkpoint (empty unless the
+// ledger or the integrator's damping was on when it was written).
+template <class Visit>
+void for_each_sized_array(Model& m, Visit&& visit) {
+  visit("previous_external_force", m.energy.previous_external_force);
+  visit("damping_force", m.damping_force);
+}
+
+// Values per entry of an array (0 for an empty array, or a rank with no entries).
+Size stride_of(const Model& m, std::size_t n, Entity e, Size material) {
+  const Size count = local_count(m, e, material);
+  return count > 0 ? n / count : 0;
 }
 
 // The layout, units and meaning of every dataset (docs/user-guide.md, "Checkpoints").
@@ -183,6 +208,10 @@ void describe_datasets(hid_t file, const Model& m) {
   describe(file, "bond_piola_stress", bonds, "Pa", "bond first Piola-Kirchhoff stress");
   describe(file, "bond_weight", "directed bonds (in the order of the neighbour lists)", "m^" + D,
            "omega beta V_j of each bond (0: broken)");
+  describe(file, "family_size", "points", "-", "number of bonds in each point's family (a whole number)");
+  describe(file, "bond_neighbor", "directed bonds (in the order of the neighbour lists)", "-",
+           "the neighbour's point index (a whole number)");
+  describe(file, "point_material", "points", "-", "index of each point's material (a whole number)");
   for (const auto& [name, field] : m.extra_fields)
     if (field.state)
       describe(file, "field_" + name, "points x " + std::to_string(field.components), "see the field's documentation",
@@ -200,31 +229,101 @@ void describe_datasets(hid_t file, const Model& m) {
 
 }  // namespace
 
+namespace {
+
+// Writes the datasets of a checkpoint on rank 0 from the owned entries of every rank, in
+// rank order: the one-rank order (checkpoint/global_layout.hpp). Every rank takes part
+// in every gather, also after rank 0 failed, so that none waits for ever; the failure is
+// reported on every rank at the end.
+class CheckpointWriter {
+ public:
+  CheckpointWriter(const Model& m, const fs::path& tmp) : m_(m), comm_(Communicator::world()) {
+    if (comm_.rank() != 0) return;
+    file_ = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (file_ < 0) failure_ = "checkpoint: cannot create " + tmp.string();
+  }
+  ~CheckpointWriter() {
+    if (file_ >= 0) H5Fclose(file_);
+  }
+  CheckpointWriter(const CheckpointWriter&) = delete;
+  CheckpointWriter& operator=(const CheckpointWriter&) = delete;
+
+  // Entries [range) of `stride` values each from this rank.
+  void entries(const std::string& name, const double* data, EntityRange range, Size stride) {
+    const std::vector<double> mine(data + range.begin * stride, data + range.end * stride);
+    const std::vector<double> all = comm_.distributed() ? comm_.gather(mine) : mine;
+    on_root([&](hid_t f) { write_doubles(f, name, all.data(), all.size()); });
+  }
+  void array(const std::string& name, const double* data, std::size_t n, Entity e, Size material) {
+    entries(name, data, owned_entries(m_, e, material), stride_of(m_, n, e, material));
+  }
+  // What rank 0 alone writes (its values are every rank's: time, step, ledger totals).
+  template <class Write>
+  void on_root(Write&& write) {
+    if (comm_.rank() != 0 || !failure_.empty()) return;
+    try {
+      write(file_);
+    } catch (const RunError& e) {
+      failure_ = e.what();
+    }
+  }
+  // Collective: stops every rank if rank 0 could not write.
+  void finish() {
+    on_root([&](hid_t f) { check(H5Fflush(f, H5F_SCOPE_GLOBAL), "flush"); });
+    if (file_ >= 0) H5Fclose(file_);
+    file_ = -1;
+    if (comm_.any(!failure_.empty())) stop_every_rank(failure_);
+  }
+
+ private:
+  const Model& m_;
+  const Communicator& comm_;
+  hid_t file_ = -1;
+  std::string failure_;
+};
+
+}  // namespace
+
 void write_checkpoint(const Simulation& simulation, const std::string& scene_text, const fs::path& file) {
   Model& m = const_cast<Model&>(simulation.model);  // read only; for_each_array serves both ways
   const fs::path tmp = file.string() + ".tmp";
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by us, not printed by HDF5
   {
-    Handle h5(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-    if (!h5.ok()) throw RunError("checkpoint: cannot create " + tmp.string());
-    write_string(h5.get(), "version", version());
-    write_string(h5.get(), "scene", scene_text);
-    write_number(h5.get(), "step", static_cast<double>(m.step));
-    write_number(h5.get(), "time", m.time);
-    write_number(h5.get(), "external_work", m.energy.external_work);
-    write_number(h5.get(), "dissipated", m.energy.dissipated);
-    write_doubles(h5.get(), "previous_external_force", m.energy.previous_external_force.data(),
-                  m.energy.previous_external_force.size());
-    write_doubles(h5.get(), "damping_force", m.damping_force.data(), m.damping_force.size());
-    for_each_array(m, [&](const std::string& name, double* data, std::size_t n) { write_doubles(h5.get(), name, data, n); });
-    describe_datasets(h5.get(), m);
-    check(H5Fflush(h5.get(), H5F_SCOPE_GLOBAL), "flush");
+    CheckpointWriter out(m, tmp);
+    out.on_root([&](hid_t h5) {
+      write_string(h5, "version", version());
+      write_string(h5, "scene", scene_text);
+      write_number(h5, "step", static_cast<double>(m.step));
+      write_number(h5, "time", m.time);
+      write_number(h5, "external_work", m.energy.external_work);
+      write_number(h5, "dissipated", m.energy.dissipated);
+    });
+    for_each_array(m, [&](const std::string& name, double* data, std::size_t n, Entity e, Size k) {
+      out.array(name, data, n, e, k);
+    });
+    for_each_sized_array(m, [&](const std::string& name, std::vector<double>& v) {
+      out.array(name, v.data(), v.size(), Entity::point, 0);
+    });
+    // The body's bonds and materials, so that any number of ranks can place the entries.
+    const GlobalTopology topology = owned_topology(m);
+    const auto whole = [](const std::vector<double>& v) { return EntityRange{0, v.size()}; };
+    out.entries("family_size", topology.family_size.data(), whole(topology.family_size), 1);
+    out.entries("bond_neighbor", topology.bond_neighbor.data(), whole(topology.bond_neighbor), 1);
+    out.entries("point_material", topology.point_material.data(), whole(topology.point_material), 1);
+    out.on_root([&](hid_t h5) { describe_datasets(h5, m); });
+    out.finish();
   }
-  // For the crash test: die between writing and renaming, as a killed process would.
-  if (std::getenv("PERIPORO_TEST_KILL_BEFORE_RENAME")) std::raise(SIGKILL);
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec) throw RunError("checkpoint: cannot rename " + tmp.string() + " to " + file.string() + ": " + ec.message());
+  // Rank 0 puts it in place; the verdict is every rank's.
+  const Communicator& comm = Communicator::world();
+  std::string failure;
+  if (comm.rank() == 0) {
+    // For the crash test: die between writing and renaming, as a killed process would.
+    if (std::getenv("PERIPORO_TEST_KILL_BEFORE_RENAME")) std::raise(SIGKILL);
+    std::error_code ec;
+    fs::rename(tmp, file, ec);
+    if (ec) failure = "checkpoint: cannot rename " + tmp.string() + " to " + file.string() + ": " + ec.message();
+  }
+  if (comm.any(!failure.empty())) stop_every_rank(failure);
 }
 
 CheckpointInfo read_checkpoint_info(const fs::path& file) {
@@ -255,25 +354,68 @@ std::string checkpoint_outside_run(const CheckpointInfo& info, const Simulation&
          std::to_string(end) + " s)";
 }
 
+namespace {
+
+// Every entry this rank holds, ghosts included, from the one-rank arrays of the file.
+void restore_arrays(Model& m, hid_t h5, const fs::path& file) {
+  const GlobalTopology whole{read_doubles(h5, "family_size", file), read_doubles(h5, "bond_neighbor", file),
+                             read_doubles(h5, "point_material", file)};
+  const GlobalIndex index = global_index(m, whole, file.string());
+  const auto place = [&](const std::string& name, double* data, std::size_t n, Entity e, Size k) {
+    const std::vector<double> values = read_doubles(h5, name, file);
+    const std::vector<Size>& at = index.of(e, k);
+    const Size global = index.global_count(e, k);
+    const Size stride = at.empty() ? (global > 0 ? values.size() / global : 0) : n / at.size();
+    if (values.size() != stride * global || n != stride * at.size())
+      throw InputError(file.string() + ": dataset '" + name + "' has " + std::to_string(values.size()) +
+                       " values, the scene needs " + std::to_string(stride * global));
+    for (Size l = 0; l < at.size(); ++l)
+      std::copy_n(values.begin() + static_cast<std::ptrdiff_t>(at[l] * stride), stride, data + l * stride);
+  };
+  for_each_array(m, place);
+  for_each_sized_array(m, [&](const std::string& name, std::vector<double>& v) {
+    const Size points = index.global_count(Entity::point);
+    const std::size_t size = read_doubles(h5, name, file).size();
+    v.assign(points > 0 ? size / points * m.point_count() : 0, 0.0);
+    place(name, v.data(), v.size(), Entity::point, 0);
+  });
+}
+
+// An InputError on any rank stops every rank with it (rank 0 reports the first rank's).
+template <class Restore>
+void agreed(Restore&& restore) {
+  const Communicator& comm = Communicator::world();
+  std::string problem;
+  try {
+    restore();
+  } catch (const InputError& e) {
+    if (!comm.distributed()) throw;
+    problem = e.what();
+  }
+  if (!comm.any(!problem.empty())) return;
+  try {
+    stop_every_rank(problem);
+  } catch (const RunError& e) {
+    throw InputError(e.what());
+  }
+}
+
+}  // namespace
+
 void restore_checkpoint(Simulation& simulation, const fs::path& file) {
   const CheckpointInfo info = read_checkpoint_info(file);
-  Handle h5(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   Model& m = simulation.model;
-  for_each_array(m, [&](const std::string& name, double* data, std::size_t n) {
-    const std::vector<double> values = read_doubles(h5.get(), name, file);
-    if (values.size() != n)
-      throw InputError(file.string() + ": dataset '" + name + "' has " + std::to_string(values.size()) +
-                       " values, the scene needs " + std::to_string(n));
-    std::copy(values.begin(), values.end(), data);
+  agreed([&] {
+    Handle h5(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+    restore_arrays(m, h5.get(), file);
+    m.energy.external_work = read_doubles(h5.get(), "external_work", file).at(0);
+    m.energy.dissipated = read_doubles(h5.get(), "dissipated", file).at(0);
   });
-  m.energy.external_work = read_doubles(h5.get(), "external_work", file).at(0);
-  m.energy.dissipated = read_doubles(h5.get(), "dissipated", file).at(0);
-  m.energy.previous_external_force = read_doubles(h5.get(), "previous_external_force", file);
-  m.damping_force = read_doubles(h5.get(), "damping_force", file);
   if (m.bond_failure.critical_stretch > 0) {  // (the shape tensors with broken bonds are restored above)
     mark_detached_points(m);
-    m.broken_bonds = 0;
-    for (double w : m.bonds.weight) m.broken_bonds += w == 0.0 ? 1 : 0;
+    const Size first = m.bonds.offset[m.decomposition.owned_begin], last = m.bonds.offset[m.decomposition.owned_end];
+    m.broken_bonds = static_cast<Size>(std::count(m.bonds.weight.begin() + static_cast<std::ptrdiff_t>(first),
+                                                  m.bonds.weight.begin() + static_cast<std::ptrdiff_t>(last), 0.0));
     m.formulation->bonds_changed(m);  // weights derived from the restored bonds
   }
   if (m.on_bonds() && m.bond_failure.critical_stretch <= 0)

@@ -105,15 +105,22 @@ Size break_stretched_bonds(Model& m) {
 
 void mark_detached_points(Model& m) {
   m.detached.assign(m.point_count(), 0);
-  for (Size i = 0; i < m.point_count(); ++i) {
+  const auto detach_flag = [&](Size i) {
+    m.detached[i] = 1;
+    m.stabilization_modulus[i] = 0;
+    m.elastic_stabilization_modulus[i] = 0;
+  };
+  // Only an owned point's family is whole: the owners judge, their ghosts follow.
+  for (Size i = m.decomposition.owned_begin; i < m.decomposition.owned_end; ++i) {
     bool any = false;
     for (Size b = m.bonds.offset[i]; b < m.bonds.offset[i + 1]; ++b) any = any || m.bonds.weight[b] != 0.0;
-    if (!any) {
-      m.detached[i] = 1;
-      m.stabilization_modulus[i] = 0;
-      m.elastic_stabilization_modulus[i] = 0;
-    }
+    if (!any) detach_flag(i);
   }
+  if (!m.decomposition.distributed()) return;
+  std::vector<double> flag(m.detached.begin(), m.detached.end());
+  m.exchange_ghosts(flag, 1);
+  for (Size i = 0; i < flag.size(); ++i)
+    if (flag[i] != 0.0) detach_flag(i);
 }
 
 }  // namespace periporo

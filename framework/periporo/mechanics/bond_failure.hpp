@@ -21,7 +21,8 @@ class Model;
 // points that lost bonds are recomputed.
 Size break_stretched_bonds(Model& m);
 
-// After a restart: model.detached from the bond weights (a point with no intact bond).
+// After a restart: model.detached from the bond weights (a point with no intact bond),
+// judged by the owners (collective on several ranks).
 void mark_detached_points(Model& m);
 
 }  // namespace periporo

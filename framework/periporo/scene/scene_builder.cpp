@@ -336,13 +336,16 @@ class SceneReader : private ElementReader {
       throw InputError(where(n), what + " does not run on several ranks yet (docs/parallel.md lists what "
                                         "does): run this scene on one rank");
     };
-    for (const char* section : {"fields", "diagnostics", "checkpoint"})
-      if (const auto n = root.child(section)) refuse(n, "<" + std::string(section) + ">");
+    if (const auto n = root.child("fields")) refuse(n, "<fields>");
+    // A diagnostic of its own points' states runs as it is; a plugin's might not.
+    for (const auto& n : root.child("diagnostics").children("diagnostic"))
+      if (std::string(n.attribute("type").value()) != "second_order_work")
+        refuse(n, "diagnostic type '" + std::string(n.attribute("type").value()) + "'");
     if (const auto n = root.child("correspondence"))
       if (std::string(n.attribute("weights").value()) == "consistent")
         refuse(n, "weights=\"consistent\" (a solve over the whole body)");
     const std::set<std::string> boundaries = {"body_force", "prescribed_displacement", "prescribed_velocity",
-                                              "frictional_plane"};
+                                              "frictional_plane", "traction", "pressure"};
     for (const auto& n : root.child("boundary_conditions").children("boundary"))
       if (!boundaries.count(n.attribute("type").value()))
         refuse(n, "boundary type '" + std::string(n.attribute("type").value()) + "'");

@@ -132,10 +132,8 @@ int Simulation::run(const std::filesystem::path& directory,
     }
   } point_stress{model};
   model.defer_point_stress = diagnostics.empty();
-  // (Checkpoints of a distributed run are not written yet: docs/parallel.md.)
-  const bool distributed = Communicator::world().distributed();
+  // (Collective on several ranks: rank 0 writes the one-rank file, docs/parallel.md.)
   const auto save = [&] {
-    if (distributed) return;
     model.refresh_point_stress();
     write_checkpoint(*this, control.scene_text, directory / checkpoint.file);
   };
@@ -150,7 +148,7 @@ int Simulation::run(const std::filesystem::path& directory,
     std::ostringstream msg;
     msg << e.what() << "\ntime step " << time_step << " s [" << time_step_origin
         << "]\nthe last good state (step " << model.step << ", t = " << model.time
-        << " s) was written to every output" << (distributed ? "" : " and to " + checkpoint.file);
+        << " s) was written to every output and to " << checkpoint.file;
     throw RunError(msg.str());
   };
   if (control.resume) {
