@@ -2,8 +2,8 @@
 # usage: distributed.sh EXE SOURCE_DIR MPIEXEC
 # A distributed run (docs/parallel.md) must give the files of a one-rank run byte for
 # byte: the tutorial block on 1 (no mpirun), 2, 3 and 4 ranks (oversubscribed), a
-# coarse example 2 on 2 and 3, and a 3D bar with bond failure on 2, 3 and 4. An
-# instability on several ranks stops every rank with exit 1, names the point a one-rank
+# coarse example 1 on 2, 3 and 4, a coarse example 2 on 2 and 3, and a 3D bar with bond
+# failure on 2, 3 and 4. An instability on several ranks stops every rank with exit 1, names the point a one-rank
 # run names, and leaves the last good state; what does not run on several ranks yet is
 # refused with exit 2. A run stopped on some number of ranks writes the one-rank
 # checkpoint and continues on another number of ranks as if never stopped.
@@ -41,6 +41,28 @@ for n in 2 3 4; do
   [ -f "$work/block$n/snapshots/snapshots_000002_p$((n - 1)).vtu" ] || fail "$n ranks: no VTK piece of the last rank"
   grep -q "snapshots/snapshots_000002.pvtu" "$work/block$n/snapshots.pvd" || fail "$n ranks: the .pvd does not list the .pvtu"
 done
+
+# Example 1, coarse (dx 0.05 m, to 0.5 s, plastic everywhere, softening): Drucker-Prager
+# with cohesion softening, the confining pressure on the deformed sides (J F^-T N, from
+# each point's own F) and the second-order-work diagnostic with its nonlocal form.
+bands=$work/bands.xml
+python3 - "$src/examples/shear_bands/shear_bands.xml" "$bands" <<'PY'
+import re, sys
+s = open(sys.argv[1]).read()
+s = re.sub(r"<outputs>.*</outputs>", """<outputs>
+    <output type="point_table" at="0.2 0.5" fields="displacement velocity stress equivalent_plastic_shear_strain second_order_work_nonlocal second_order_work_objective"/>
+    <output type="region_history" region="top_platen" every_steps="50"/>
+    <output type="region_history" region="left_side" every_steps="50"/>
+    <output type="energy_history" every_steps="50"/>
+  </outputs>""", s, flags=re.S)
+s = s.replace('spacing="0.025"', 'spacing="0.05"').replace('end_time="1.025"', 'end_time="0.5"')
+s = s.replace('interval="0.0625"', 'interval="0.02"')
+# the loaded side layers: one point column at this spacing
+s = s.replace('upper="0.025 2"', 'upper="0.05 2"').replace('lower="0.975 0"', 'lower="0.95 0"')
+open(sys.argv[2], "w").write(s)
+PY
+same_as_one_rank bands "$bands" \
+  "points/points_000000.csv points/points_000001.csv top_platen_history.csv left_side_history.csv energy.csv" "2 3 4"
 
 # Example 2, coarse (dx 1.5 m), to 2 s after its 10 s equilibration stage: the
 # bond-associated formulation (ghosts 3 cutoffs deep), the geostatic initial stress, a
