@@ -2,8 +2,9 @@
 # usage: distributed.sh EXE SOURCE_DIR MPIEXEC
 # A distributed run (docs/parallel.md) must give the files of a one-rank run byte for
 # byte: the tutorial block on 1 (no mpirun), 2, 3 and 4 ranks (oversubscribed), a
-# coarse example 1 on 2, 3 and 4, a coarse example 2 on 2 and 3, and a 3D bar with bond
-# failure on 2, 3 and 4. An instability on several ranks stops every rank with exit 1, names the point a one-rank
+# coarse example 1 on 2, 3 and 4, a coarse example 2 on 2 and 3 (also with bond failure
+# and contact), two blocks colliding through contact and a 3D bar with bond failure on
+# 2, 3 and 4. An instability on several ranks stops every rank with exit 1, names the point a one-rank
 # run names, and leaves the last good state; what does not run on several ranks yet is
 # refused with exit 2. A run stopped on some number of ranks writes the one-rank
 # checkpoint and continues on another number of ranks as if never stopped.
@@ -85,6 +86,19 @@ files="points/points_000000.csv points/points_000002.csv energy.csv slope_face_h
 same_as_one_rank slope "$slope" "$files" "2 3"
 # The same with the stage re-referencing the body at its end.
 same_as_one_rank slope_re_referenced "$slope" "$files" "2" --set "stages/stage[equilibration].re_reference=true"
+
+# The same with bond failure (s_c = 0.02, as in docs/examples/sainte_monique.md) and
+# short-range contact.
+sed -e 's#<correspondence type="bond_associated"/>#<correspondence type="bond_associated"/><bond_failure critical_stretch="0.02"/>#' \
+    -e 's#</boundary_conditions>#<boundary type="short_range_contact"/></boundary_conditions>#' "$slope" > "$work/slope_failure.xml"
+grep -q short_range_contact "$work/slope_failure.xml" && grep -q bond_failure "$work/slope_failure.xml" ||
+  fail "the slope with bond failure and contact was not made"
+same_as_one_rank slope_failure "$work/slope_failure.xml" "$files" "2 3"
+
+# Two blocks collide through contact, each on its own rank on 2 ranks, their contact
+# faces farther apart than the ghost layer at the start.
+same_as_one_rank impact "$src/tests/cli/scenes/distributed_impact.xml" \
+  "points/points_000000.csv points/points_000001.csv a_history.csv b_history.csv energy.csv" "2 3 4"
 
 # A 3D bar torn apart by bond failure: bonds break at the loaded ends and in the middle,
 # and the owners decide which points detach (their ghosts follow).
