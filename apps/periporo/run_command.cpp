@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -249,12 +250,14 @@ int run_command(const RunOptions& options) {
   int stopped = 0;
   std::size_t reported = 0;  // stage reports printed so far
   auto main_start = start;   // the main run's first step (after any stage)
+  unsigned long long main_start_bytes = comm.sent_bytes();
   bool in_stages = !sim.stages.empty() && !restarting;
   try {
     stopped = sim.run(dir, [&](const Progress& p) {
       if (in_stages && p.stage.empty()) {
         in_stages = false;
         main_start = std::chrono::steady_clock::now();
+        main_start_bytes = comm.sent_bytes();
       }
       for (; reported < sim.stage_reports.size(); ++reported) {
         const StageReport& r = sim.stage_reports[reported];
@@ -296,6 +299,11 @@ int run_command(const RunOptions& options) {
   std::snprintf(line, sizeof line, "done       %ld steps in %.3f s (%.1f ns per bond per step)%s\n", sim.total_steps(),
                 seconds, 1e9 * seconds / bond_steps,
                 staged > 0 ? (", after " + std::to_string(staged).substr(0, 6) + " s of stages").c_str() : "");
+  if (comm.distributed()) {  // the halo (and contact) messages of the main run, per step
+    const double bytes = comm.max(double(comm.sent_bytes() - main_start_bytes) / double(std::max(1L, sim.total_steps())));
+    std::snprintf(line + std::strlen(line), sizeof line - std::strlen(line),
+                  "halo       %.1f kB sent per step by the busiest rank (point to point)\n", bytes / 1e3);
+  }
   if (!options.quiet && reporter()) std::cout << line;
   if (reporter()) std::ofstream(dir / "run_info.txt", std::ios::app) << line;
   return 0;

@@ -17,6 +17,7 @@
 #include "modules/landslide/landslide_measures.hpp"
 #include "modules/output/csv_file.hpp"
 #include "periporo/base/registry.hpp"
+#include "periporo/distributed/communicator.hpp"
 #include "periporo/interfaces/output.hpp"
 #include "periporo/simulation/model.hpp"
 #include "periporo/simulation/setup_context.hpp"
@@ -96,8 +97,10 @@ class LandslideOutput final : public Output {
   }
 
   void bind(const SetupContext& context) override {
-    const Model& m = context.model();
-    if (m.dimension != 2) throw InputError(where_, "the landslide output is for 2D scenes (x horizontal, y up)");
+    if (context.model().dimension != 2)
+      throw InputError(where_, "the landslide output is for 2D scenes (x horizontal, y up)");
+    // Every rank checks the whole body (gathered once), so that all refuse it alike.
+    const Model& m = whole_body(context.model(), true);
     // The measures read a slope that faces +x: the plateau (the higher ground) on the left,
     // the slide retrogressing to -x and running out to +x. A mirrored slope would give
     // negative retrogressions without a word.
@@ -128,8 +131,10 @@ class LandslideOutput final : public Output {
     horsts_.open(directory / "horsts.csv", kHorstsHeader);
     start_ = std::chrono::steady_clock::now();
   }
-  void resume(const std::filesystem::path& directory, const Model& m) override {
+  void resume(const std::filesystem::path& directory, const Model& distributed) override {
     directory_ = directory;
+    const Model& m = whole_body(distributed, false);  // (collective)
+    if (!writer_) return;
     history_.resume(directory / "landslide.csv", m.step, kHistoryHeader);
     profiles_.resume(directory / "surface_profiles.csv", m.step, kProfilesHeader);
     horsts_.resume(directory / "horsts.csv", m.step, kHorstsHeader);
@@ -163,13 +168,16 @@ class LandslideOutput final : public Output {
     start_ = std::chrono::steady_clock::now();
   }
 
-  void write(const Model& m) override {
+  // The measures are taken on rank 0, from the whole body gathered there.
+  void write(const Model& distributed) override {
+    const double e = distributed.kinetic_energy();  // (collective)
+    const Model& m = whole_body(distributed, false);
+    if (!writer_) return;
     if (start_displacement_.empty()) save_start(m);
     double largest = 0;
     for (Size i = 0; i < m.point_count(); ++i)
       largest = std::max(largest, std::hypot(m.displacement[2 * i] - start_displacement_[2 * i],
                                              m.displacement[2 * i + 1] - start_displacement_[2 * i + 1]));
-    const double e = m.kinetic_energy();
     times_.push_back(m.time);
     kinetic_.push_back(e);
     // The farthest back the slide has reached so far: a scarp does not heal, while the
@@ -190,7 +198,7 @@ class LandslideOutput final : public Output {
   }
 
   void close() override {
-    if (directory_.empty()) return;
+    if (directory_.empty() || !writer_) return;
     std::ofstream out(directory_ / "landslide_summary.txt");
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     out << "landslide measures (modules/landslide), up to t = " << (times_.empty() ? 0.0 : times_.back()) << " s\n";
@@ -217,6 +225,30 @@ class LandslideOutput final : public Output {
   }
 
  private:
+  // The model itself on one rank. On several, the owned points of every rank gathered on
+  // rank 0 in rank order, which is the one-rank order (on every rank with `everywhere`):
+  // positions, displacements and volumes, which is what the measures read.
+  const Model& whole_body(const Model& m, bool everywhere) {
+    const Communicator& comm = Communicator::world();
+    if (!comm.distributed()) return m;
+    const Size first = m.decomposition.owned_begin, last = m.decomposition.owned_end;
+    const auto gather = [&](const std::vector<double>& v, Size per_point, std::vector<double>& into) {
+      const std::vector<double> mine(v.begin() + static_cast<std::ptrdiff_t>(first * per_point),
+                                     v.begin() + static_cast<std::ptrdiff_t>(last * per_point));
+      into = everywhere ? comm.all_gather(mine) : comm.gather(mine);
+    };
+    gather(m.reference_position, 2, whole_.reference_position);
+    gather(m.position, 2, whole_.position);
+    gather(m.displacement, 2, whole_.displacement);
+    gather(m.volume, 1, whole_.volume);
+    whole_.dimension = m.dimension;
+    whole_.spacing = m.spacing;
+    whole_.horizon = m.horizon;
+    whole_.step = m.step;
+    whole_.time = m.time;
+    return whole_;
+  }
+
   static void write_collapses(std::ostream& out, const std::vector<Collapse>& collapses) {
     for (const auto& c : collapses) {
       out << "  t = " << c.time << " s, kinetic energy (averaged) " << c.kinetic_energy
@@ -289,6 +321,8 @@ class LandslideOutput final : public Output {
   }
 
   SourceLocation where_;
+  bool writer_ = Communicator::world().rank() == 0;
+  Model whole_;  // the gathered body (distributed runs only)
   std::vector<double> profile_times_;
   double toe_;
   double threshold_, prominence_, min_width_, fraction_, separation_, window_;

@@ -67,8 +67,8 @@ same_as_one_rank bands "$bands" \
 
 # Example 2, coarse (dx 1.5 m), to 2 s after its 10 s equilibration stage: the
 # bond-associated formulation (ghosts 3 cutoffs deep), the geostatic initial stress, a
-# stage, an event and the weakening frictional base. Its landslide output does not run on
-# several ranks yet: point tables and histories instead.
+# stage, an event and the weakening frictional base; point tables, histories and the
+# landslide measures (taken on rank 0 from the gathered body).
 slope=$work/slope.xml
 python3 - "$src/examples/sainte_monique/sainte_monique.xml" "$slope" <<'PY'
 import re, sys
@@ -78,11 +78,13 @@ s = re.sub(r"<outputs>.*</outputs>", """<outputs>
     <output type="energy_history" every="0.05"/>
     <output type="region_history" region="slope_face" every="0.05"/>
     <output type="vtk" at="0 2" fields="displacement material_fields"/>
+    <output type="landslide" every="0.05" profiles_at="0 1 2" toe="${face_foot}"/>
   </outputs>""", s, flags=re.S)
 s = s.replace('dx="0.75"', 'dx="1.5"').replace('end_time="38"', 'end_time="2"')
 open(sys.argv[2], "w").write(s)
 PY
-files="points/points_000000.csv points/points_000002.csv energy.csv slope_face_history.csv stages.csv"
+files="points/points_000000.csv points/points_000002.csv energy.csv slope_face_history.csv stages.csv
+       landslide.csv surface_profiles.csv horsts.csv landslide_start.csv"
 same_as_one_rank slope "$slope" "$files" "2 3"
 # The same with the stage re-referencing the body at its end.
 same_as_one_rank slope_re_referenced "$slope" "$files" "2" --set "stages/stage[equilibration].re_reference=true"
@@ -152,7 +154,7 @@ last=$(grep -Eo 'file="[^"]+"' "$work/u3/snapshots.pvd" | tail -n 1 | sed -E 's/
 [ -f "$work/u3/$last" ] || fail "the last good state's .pvtu is missing"
 
 # Not yet distributed: refused by name, nothing written.
-out=$(ranks 2 "$exe" run "$src/examples/sainte_monique/sainte_monique.xml" -o "$work/sm" 2>&1)  # its landslide output
+out=$(ranks 2 "$exe" run "$src/examples/pore_fluid/terzaghi.xml" -o "$work/sm" 2>&1)  # its pore fluid
 [ $? = 2 ] || fail "an unsupported scene on two ranks: not exit 2"
 grep -q "does not run on several ranks yet" <<<"$out" || fail "no refusal message: $out"
 [ ! -e "$work/sm" ] || fail "a refused scene wrote its folder"

@@ -163,12 +163,14 @@ void Communicator::broadcast(std::vector<double>& values) const {
 
 std::vector<std::vector<double>> Communicator::exchange(const std::vector<int>& peers,
                                                         const std::vector<std::vector<double>>& out) const {
+  for (const auto& o : out) sent_bytes_ += sizeof(unsigned long long) + o.size() * sizeof(double);
   return exchange_with(peers, out, MPI_DOUBLE);
 }
 
 std::vector<std::vector<Index>> Communicator::exchange(const std::vector<int>& peers,
                                                        const std::vector<std::vector<Index>>& out) const {
   static_assert(sizeof(Index) == sizeof(unsigned));
+  for (const auto& o : out) sent_bytes_ += sizeof(unsigned long long) + o.size() * sizeof(Index);
   return exchange_with(peers, out, MPI_UNSIGNED);
 }
 

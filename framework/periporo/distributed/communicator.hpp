@@ -48,6 +48,9 @@ class Communicator {
                                            const std::vector<std::vector<Index>>& outgoing) const;
 
   void barrier() const;
+  // Bytes this rank has sent so far by `exchange` (the halo and contact messages, sizes
+  // included; collectives not counted). Not collective.
+  unsigned long long sent_bytes() const { return sent_bytes_; }
   // Ends every process at once (a rank that cannot go on and cannot tell the others).
   [[noreturn]] void abort(int code) const;
 
@@ -55,6 +58,7 @@ class Communicator {
   Communicator();
   int rank_ = 0;
   int size_ = 1;
+  mutable unsigned long long sent_bytes_ = 0;
 };
 
 // Starts MPI for the life of the program when it was built with it (periporo's main

@@ -349,7 +349,7 @@ class SceneReader : private ElementReader {
     for (const auto& n : root.child("boundary_conditions").children("boundary"))
       if (!boundaries.count(n.attribute("type").value()))
         refuse(n, "boundary type '" + std::string(n.attribute("type").value()) + "'");
-    const std::set<std::string> outputs = {"vtk", "point_table", "region_history", "energy_history"};
+    const std::set<std::string> outputs = {"vtk", "point_table", "region_history", "energy_history", "landslide"};
     for (const auto& n : root.child("outputs").children("output"))
       if (!outputs.count(n.attribute("type").value()))
         refuse(n, "output type '" + std::string(n.attribute("type").value()) + "'");
