@@ -9,6 +9,7 @@
 // prescribe the wrong thing.
 #include "periporo/base/registry.hpp"
 #include "periporo/base/time_function.hpp"
+#include "periporo/distributed/reproducible_sum.hpp"
 #include "periporo/interfaces/boundary_condition.hpp"
 #include "periporo/simulation/model.hpp"
 #include "periporo/simulation/setup_context.hpp"
@@ -35,6 +36,8 @@ class RigidPlaten final : public BoundaryCondition {
   void bind(const SetupContext& context) override {
     const Model& m = context.model();
     points_ = context.region(parameters_).points;
+    in_region_.assign(m.point_count(), 0);
+    for (Index i : points_) in_region_[i] = 1;
     dimension_ = m.dimension;
     component_ = parameters_.string("component")[0] - 'x';
     if (component_ >= dimension_) parameters_.fail("component", "'z' does not exist in a 2D scene");
@@ -42,28 +45,30 @@ class RigidPlaten final : public BoundaryCondition {
 
   bool prescribes_motion() const override { return true; }
 
+  // The sums run over the owned points of every rank, in the order of the reproducible
+  // sums (distributed/reproducible_sum.hpp), so that each rank sets its points, ghosts
+  // included, to the same means, and the result does not depend on the number of ranks.
   void impose_motion(Model& m, double /*t*/) const override {
-    double mass = 0, momentum = 0, moment = 0;
-    for (Index i : points_) {
+    const std::vector<double> sums = region_sums(m, 3, [&](Size i, double* out) {
       const double w = m.density[i] * m.volume[i];
-      mass += w;
-      momentum += w * m.velocity[dof(i)];
-      moment += w * m.displacement[dof(i)];
-    }
+      out[0] += w;
+      out[1] += w * m.velocity[dof(i)];
+      out[2] += w * m.displacement[dof(i)];
+    });
     for (Index i : points_) {
-      m.velocity[dof(i)] = momentum / mass;
-      m.displacement[dof(i)] = moment / mass;
+      m.velocity[dof(i)] = sums[1] / sums[0];
+      m.displacement[dof(i)] = sums[2] / sums[0];
     }
   }
 
   void impose_acceleration(Model& m, double t) const override {
-    double mass = 0, force = force_ * function_.value(t);
-    for (Index i : points_) {
+    const std::vector<double> sums = region_sums(m, 2, [&](Size i, double* out) {
       const Size k = dof(i);
-      mass += m.density[i] * m.volume[i];
-      force += (m.force_density[k] + m.body_force[k] + (m.damping_force.empty() ? 0.0 : m.damping_force[k])) * m.volume[i];
-    }
-    for (Index i : points_) m.acceleration[dof(i)] = force / mass;
+      out[0] += m.density[i] * m.volume[i];
+      out[1] += (m.force_density[k] + m.body_force[k] + (m.damping_force.empty() ? 0.0 : m.damping_force[k])) * m.volume[i];
+    });
+    const double force = force_ * function_.value(t) + sums[1];
+    for (Index i : points_) m.acceleration[dof(i)] = force / sums[0];
   }
 
   // Its points carry the constraint forces that keep the platen rigid.
@@ -73,11 +78,18 @@ class RigidPlaten final : public BoundaryCondition {
 
  private:
   Size dof(Index i) const { return static_cast<Size>(dimension_) * i + static_cast<Size>(component_); }
+  template <class Term>
+  std::vector<double> region_sums(const Model& m, Size count, Term&& term) const {
+    return reproducible_sums(m.decomposition, Communicator::world(), count, [&](Size i, double* out) {
+      if (in_region_[i]) term(i, out);
+    });
+  }
 
   Parameters parameters_;
   double force_ = 0;
   TimeFunction function_;
   std::vector<Index> points_;
+  std::vector<char> in_region_;  // per point
   int dimension_ = 2;
   int component_ = 1;
 };

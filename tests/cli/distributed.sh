@@ -43,6 +43,13 @@ for n in 2 3 4; do
   grep -q "snapshots/snapshots_000002.pvtu" "$work/block$n/snapshots.pvd" || fail "$n ranks: the .pvd does not list the .pvtu"
 done
 
+# The same block pressed by a rigid platen under a force (the platen's sums over its
+# points are reproducible sums of the owners; every rank sets its points to the means).
+sed 's#<boundary type="prescribed_velocity" region="top_platen" component="y" value="-0.05"#<boundary type="rigid_platen" region="top_platen" component="y" force="-2e4"#' \
+  "$scene" > "$work/platen.xml"
+grep -q rigid_platen "$work/platen.xml" || fail "the platen scene was not made"
+same_as_one_rank platen "$work/platen.xml" "points/points_000001.csv top_platen_history.csv energy.csv" "2 3"
+
 # Example 1, coarse (dx 0.05 m, to 0.5 s, plastic everywhere, softening): Drucker-Prager
 # with cohesion softening, the confining pressure on the deformed sides (J F^-T N, from
 # each point's own F) and the second-order-work diagnostic with its nonlocal form.

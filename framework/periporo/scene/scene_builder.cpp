@@ -345,7 +345,7 @@ class SceneReader : private ElementReader {
       if (std::string(n.attribute("weights").value()) == "consistent")
         refuse(n, "weights=\"consistent\" (a solve over the whole body)");
     const std::set<std::string> boundaries = {"body_force", "prescribed_displacement", "prescribed_velocity",
-                                              "frictional_plane", "traction", "pressure", "short_range_contact"};
+                                              "frictional_plane", "traction", "pressure", "short_range_contact", "rigid_platen"};
     for (const auto& n : root.child("boundary_conditions").children("boundary"))
       if (!boundaries.count(n.attribute("type").value()))
         refuse(n, "boundary type '" + std::string(n.attribute("type").value()) + "'");
