@@ -8,6 +8,8 @@
 #include "periporo/base/error.hpp"
 #include "periporo/base/expression.hpp"
 #include "periporo/base/registry.hpp"
+#include "periporo/distributed/communicator.hpp"
+#include "periporo/distributed/first_bad_point.hpp"
 #include "periporo/interfaces/boundary_condition.hpp"
 #include "periporo/simulation/model.hpp"
 #include "periporo/simulation/setup_context.hpp"
@@ -57,25 +59,30 @@ class PrescribedDisplacementField final : public BoundaryCondition {
     }
     if (components_.empty()) throw InputError(parameters_.where(), "needs at least one of ux, uy" +
                                                                        std::string(dimension_ == 3 ? ", uz" : ""));
-    evaluate_all(m, 0.0);  // a domain error shows at `check`
+    // A domain error shows at `check`; on several ranks each checks its own points.
+    agree_on_input_error([&] { evaluate_all(m, 0.0); });
   }
 
   bool prescribes_motion() const override { return true; }
 
   void impose_motion(Model& m, double t) const override {
-    for (const Component& k : components_)
-      for (Index i : points_) {
-        const Size dof = static_cast<Size>(dimension_) * i + static_cast<Size>(k.index);
-        m.displacement[dof] = value(k, k.displacement, m, i, t);
-        m.velocity[dof] = value(k, k.velocity, m, i, t);
-      }
+    on_every_rank([&] {
+      for (const Component& k : components_)
+        for (Index i : points_) {
+          const Size dof = static_cast<Size>(dimension_) * i + static_cast<Size>(k.index);
+          m.displacement[dof] = value(k, k.displacement, m, i, t);
+          m.velocity[dof] = value(k, k.velocity, m, i, t);
+        }
+    });
   }
 
   void impose_acceleration(Model& m, double t) const override {
-    for (const Component& k : components_)
-      for (Index i : points_)
-        m.acceleration[static_cast<Size>(dimension_) * i + static_cast<Size>(k.index)] =
-            value(k, k.acceleration, m, i, t);
+    on_every_rank([&] {
+      for (const Component& k : components_)
+        for (Index i : points_)
+          m.acceleration[static_cast<Size>(dimension_) * i + static_cast<Size>(k.index)] =
+              value(k, k.acceleration, m, i, t);
+    });
   }
 
   void mark_supported(const Model& /*m*/, std::vector<char>& supported) const override {
@@ -90,6 +97,21 @@ class PrescribedDisplacementField final : public BoundaryCondition {
     Expression displacement, velocity, acceleration;
   };
 
+  // On several ranks an evaluation error met on some ranks stops every rank (the run
+  // keeps its last good state), as it stops the run on one.
+  template <class Work>
+  static void on_every_rank(Work&& work) {
+    const Communicator& comm = Communicator::world();
+    if (!comm.distributed()) return work();
+    std::string failure;
+    try {
+      work();
+    } catch (const InputError& e) {
+      failure = e.what();
+    }
+    stop_every_rank_if_any(failure);
+  }
+
   // The expression at point i's reference position and time t; an evaluation error
   // (division by zero, sqrt of a negative number) names the condition and the point.
   double value(const Component& k, const Expression& e, const Model& m, Index i, double t) const {
@@ -100,7 +122,7 @@ class PrescribedDisplacementField final : public BoundaryCondition {
       return e.evaluate(v);
     } catch (const ExpressionError& error) {
       std::ostringstream where;
-      where << error.what() << " (point " << i << " at (" << v[0] << ", " << v[1]
+      where << error.what() << " (point " << m.global_id(i) << " at (" << v[0] << ", " << v[1]
             << (dimension_ == 3 ? ", " + std::to_string(v[2]) : "") << "), t = " << t << ")";
       parameters_.fail(k.name, where.str());
     }

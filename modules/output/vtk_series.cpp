@@ -74,7 +74,7 @@ class VtkSeries final : public FieldListOutput {
       } catch (const RunError& e) {
         failure = e.what();
       }
-    if (comm.any(!failure.empty())) stop_every_rank(failure);
+    stop_every_rank_if_any(failure);
     std::vector<double> next{static_cast<double>(next_index_)};
     comm.broadcast(next);
     next_index_ = static_cast<int>(next[0]);
@@ -99,7 +99,7 @@ class VtkSeries final : public FieldListOutput {
     } catch (const RunError& e) {
       failure = e.what();
     }
-    if (comm.any(!failure.empty())) stop_every_rank(failure);
+    stop_every_rank_if_any(failure);
     if (comm.rank() != 0) return;
     const std::filesystem::path relative = std::filesystem::path(name_) / (stem.str() + ".pvtu");
     write_parallel_file(m, directory_ / relative, stem.str(), comm.size());

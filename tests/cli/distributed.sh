@@ -50,6 +50,34 @@ sed 's#<boundary type="prescribed_velocity" region="top_platen" component="y" va
 grep -q rigid_platen "$work/platen.xml" || fail "the platen scene was not made"
 same_as_one_rank platen "$work/platen.xml" "points/points_000001.csv top_platen_history.csv energy.csv" "2 3"
 
+# The block's top moved by a displacement field u_y(t); then a field whose expression
+# fails at a point during the run (t > 0.1 s), on 3 ranks: every rank stops with exit 1
+# and the point a one-rank run names, reported once; and one that fails at t = 0 at the
+# set-up: exit 2, reported once, nothing written.
+field() {
+  sed "s#<boundary type=\"prescribed_velocity\" region=\"top_platen\" component=\"y\" value=\"-0.05\"#<boundary type=\"prescribed_displacement_field\" region=\"top_platen\" uy=\"$1\"/><boundary type=\"body_force\" region=\"all\" acceleration=\"0 0\"#" \
+    "$scene" > "$2"
+  grep -q prescribed_displacement_field "$2" || fail "the displacement-field scene $2 was not made"
+}
+field "-0.1 * t * t" "$work/field.xml"
+same_as_one_rank field "$work/field.xml" "points/points_000001.csv top_platen_history.csv energy.csv" "2 3"
+field "-sqrt(0.1 - t) + sqrt(0.1)" "$work/field_late.xml"
+one=$("$exe" run "$work/field_late.xml" -o "$work/fl1" --quiet 2>&1)
+[ $? = 1 ] || fail "a field failing at t > 0.1 s on one rank: not exit 1"
+three=$(ranks 3 "$exe" run "$work/field_late.xml" -o "$work/fl3" --quiet --threads 1 2>&1)
+[ $? = 1 ] || fail "a field failing at t > 0.1 s on three ranks: not exit 1: $three"
+named() { grep -Eo "point [0-9]+ at \([^)]*\), t = [0-9.e-]+" <<<"$1" | head -n 1; }
+[ -n "$(named "$one")" ] && [ "$(named "$one")" = "$(named "$three")" ] ||
+  fail "the failing field: three ranks name '$(named "$three")', one rank '$(named "$one")'"
+[ "$(grep -c "sqrt is not defined" <<<"$three")" = 1 ] || fail "the failing field is reported other than once: $three"
+grep -q "last good state" <<<"$three" || fail "the failing field: no last good state reported"
+field "sqrt(y - 2.2)" "$work/field_bind.xml"
+three=$(ranks 3 "$exe" run "$work/field_bind.xml" -o "$work/fb3" --quiet --threads 1 2>&1)
+[ $? = 2 ] || fail "a field failing at the set-up on three ranks: not exit 2: $three"
+[ "$(grep -c "sqrt is not defined there (point 808" <<<"$three")" = 1 ] || fail "the set-up failure is not reported once: $three"
+[ ! -e "$work/fb3" ] || fail "a scene refused at the set-up wrote its folder"
+echo "displacement fields: identical on 2 and 3 ranks; failures during the run and at the set-up reported once"
+
 # Example 1, coarse (dx 0.05 m, to 0.5 s, plastic everywhere, softening): Drucker-Prager
 # with cohesion softening, the confining pressure on the deformed sides (J F^-T N, from
 # each point's own F) and the second-order-work diagnostic with its nonlocal form.

@@ -272,7 +272,7 @@ class CheckpointWriter {
     on_root([&](hid_t f) { check(H5Fflush(f, H5F_SCOPE_GLOBAL), "flush"); });
     if (file_ >= 0) H5Fclose(file_);
     file_ = -1;
-    if (comm_.any(!failure_.empty())) stop_every_rank(failure_);
+    stop_every_rank_if_any(failure_);
   }
 
  private:
@@ -323,7 +323,7 @@ void write_checkpoint(const Simulation& simulation, const std::string& scene_tex
     fs::rename(tmp, file, ec);
     if (ec) failure = "checkpoint: cannot rename " + tmp.string() + " to " + file.string() + ": " + ec.message();
   }
-  if (comm.any(!failure.empty())) stop_every_rank(failure);
+  stop_every_rank_if_any(failure);
 }
 
 CheckpointInfo read_checkpoint_info(const fs::path& file) {
@@ -381,31 +381,12 @@ void restore_arrays(Model& m, hid_t h5, const fs::path& file) {
   });
 }
 
-// An InputError on any rank stops every rank with it (rank 0 reports the first rank's).
-template <class Restore>
-void agreed(Restore&& restore) {
-  const Communicator& comm = Communicator::world();
-  std::string problem;
-  try {
-    restore();
-  } catch (const InputError& e) {
-    if (!comm.distributed()) throw;
-    problem = e.what();
-  }
-  if (!comm.any(!problem.empty())) return;
-  try {
-    stop_every_rank(problem);
-  } catch (const RunError& e) {
-    throw InputError(e.what());
-  }
-}
-
 }  // namespace
 
 void restore_checkpoint(Simulation& simulation, const fs::path& file) {
   const CheckpointInfo info = read_checkpoint_info(file);
   Model& m = simulation.model;
-  agreed([&] {
+  agree_on_input_error([&] {
     Handle h5(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
     restore_arrays(m, h5.get(), file);
     m.energy.external_work = read_doubles(h5.get(), "external_work", file).at(0);

@@ -27,3 +27,31 @@ void stop_every_rank(const std::string& message) {
 }
 
 }  // namespace periporo
+
+namespace periporo {
+
+void agree_on_input_error(const std::function<void()>& work) {
+  const Communicator& comm = Communicator::world();
+  if (!comm.distributed()) return work();
+  std::string problem;
+  try {
+    work();
+  } catch (const InputError& e) {
+    problem = e.what();
+  }
+  try {
+    stop_every_rank_if_any(problem);
+  } catch (const RunError& e) {
+    throw InputError(e.what());
+  }
+}
+
+void stop_every_rank_if_any(const std::string& failure) {
+  const Communicator& comm = Communicator::world();
+  const Size none = static_cast<Size>(-1);
+  const Size first = comm.lowest(failure.empty() ? none : static_cast<Size>(comm.rank()));
+  if (first == none) return;
+  stop_every_rank(first == static_cast<Size>(comm.rank()) ? failure : std::string());
+}
+
+}  // namespace periporo

@@ -14,6 +14,7 @@
 #include "periporo/discretization/bond_families.hpp"
 #include "periporo/distributed/communicator.hpp"
 #include "periporo/distributed/decomposition.hpp"
+#include "periporo/distributed/first_bad_point.hpp"
 #include "periporo/geometry/lattice.hpp"
 #include "periporo/interfaces/diagnostic.hpp"
 #include "periporo/interfaces/influence_function.hpp"
@@ -345,7 +346,8 @@ class SceneReader : private ElementReader {
       if (std::string(n.attribute("weights").value()) == "consistent")
         refuse(n, "weights=\"consistent\" (a solve over the whole body)");
     const std::set<std::string> boundaries = {"body_force", "prescribed_displacement", "prescribed_velocity",
-                                              "frictional_plane", "traction", "pressure", "short_range_contact", "rigid_platen"};
+                                              "frictional_plane", "traction", "pressure", "short_range_contact", "rigid_platen",
+                                              "prescribed_displacement_field"};
     for (const auto& n : root.child("boundary_conditions").children("boundary"))
       if (!boundaries.count(n.attribute("type").value()))
         refuse(n, "boundary type '" + std::string(n.attribute("type").value()) + "'");
@@ -523,7 +525,12 @@ class SceneReader : private ElementReader {
   // the last one would win, silently. Allowed where an event removes one of them (the
   // scene then says which holds when); the same motion twice (a fixed corner of two
   // fixed sides) is not a conflict.
+  // On several ranks each judges its owned points, and every rank stops if one found a
+  // conflict.
   void check_conflicting_motion(const Simulation& sim) const {
+    agree_on_input_error([&] { check_conflicting_motion_here(sim); });
+  }
+  void check_conflicting_motion_here(const Simulation& sim) const {
     const Model& m = sim.model;
     std::vector<std::string> removed;
     for (const auto& e : sim.events) removed.push_back(e.remove_boundary);
@@ -535,14 +542,14 @@ class SceneReader : private ElementReader {
       if (std::find(removed.begin(), removed.end(), m.boundary_names[k]) != removed.end()) continue;
       std::fill(held.begin(), held.end(), 0);
       m.boundaries[k]->mark_supported(m, held);
-      for (Size dof = 0; dof < held.size(); ++dof) {
+      for (Size dof = D * m.decomposition.owned_begin; dof < D * m.decomposition.owned_end; ++dof) {
         if (!held[dof]) continue;
         if (owner[dof] >= 0 && prescribed_motion(boundary_nodes_[static_cast<Size>(owner[dof])]) !=
                                    prescribed_motion(boundary_nodes_[k])) {
           const Index i = static_cast<Index>(dof / D);
           const Vec3 X = m.point_vector(m.reference_position, i);
           std::ostringstream why;
-          why << "prescribes component " << "xyz"[dof % D] << " of point " << i << " at (" << X[0] << ", " << X[1]
+          why << "prescribes component " << "xyz"[dof % D] << " of point " << m.global_id(i) << " at (" << X[0] << ", " << X[1]
               << (D == 3 ? ", " + std::to_string(X[2]) : "") << "), which the boundary condition at line "
               << where(boundary_nodes_[static_cast<Size>(owner[dof])]).line
               << " prescribes differently; give each component of a point one motion (or remove one with an "
