@@ -8,7 +8,6 @@
 #include "periporo/base/error.hpp"
 #include "periporo/base/expression.hpp"
 #include "periporo/base/registry.hpp"
-#include "periporo/distributed/communicator.hpp"
 #include "periporo/distributed/first_bad_point.hpp"
 #include "periporo/interfaces/boundary_condition.hpp"
 #include "periporo/simulation/model.hpp"
@@ -66,7 +65,8 @@ class PrescribedDisplacementField final : public BoundaryCondition {
   bool prescribes_motion() const override { return true; }
 
   void impose_motion(Model& m, double t) const override {
-    on_every_rank([&] {
+    // On several ranks a failure at some rank's point stops every rank (last good state kept).
+    stop_every_rank_on_input_error([&] {
       for (const Component& k : components_)
         for (Index i : points_) {
           const Size dof = static_cast<Size>(dimension_) * i + static_cast<Size>(k.index);
@@ -77,7 +77,7 @@ class PrescribedDisplacementField final : public BoundaryCondition {
   }
 
   void impose_acceleration(Model& m, double t) const override {
-    on_every_rank([&] {
+    stop_every_rank_on_input_error([&] {
       for (const Component& k : components_)
         for (Index i : points_)
           m.acceleration[static_cast<Size>(dimension_) * i + static_cast<Size>(k.index)] =
@@ -96,21 +96,6 @@ class PrescribedDisplacementField final : public BoundaryCondition {
     std::string name;  // ux, uy, uz
     Expression displacement, velocity, acceleration;
   };
-
-  // On several ranks an evaluation error met on some ranks stops every rank (the run
-  // keeps its last good state), as it stops the run on one.
-  template <class Work>
-  static void on_every_rank(Work&& work) {
-    const Communicator& comm = Communicator::world();
-    if (!comm.distributed()) return work();
-    std::string failure;
-    try {
-      work();
-    } catch (const InputError& e) {
-      failure = e.what();
-    }
-    stop_every_rank_if_any(failure);
-  }
 
   // The expression at point i's reference position and time t; an evaluation error
   // (division by zero, sqrt of a negative number) names the condition and the point.

@@ -36,6 +36,18 @@ std::string block_scene(int dimension, const std::map<std::string, std::string>&
   return substitute(substitute(text, v), v);
 }
 
+std::string two_material_scene(const std::string& correspondence) {
+  return "<periporo dimension=\"2\">\n  <plugins><plugin name=\"elastic\"/></plugins>\n"
+         "  <discretization spacing=\"0.1\" horizon_ratio=\"3.015\" partial_volume=\"linear\" jitter=\"0.2\"/>\n" +
+         correspondence +
+         "  <materials><material name=\"soft\" type=\"hencky_elastic\" density=\"1000\" bulk_modulus=\"1e6\" "
+         "shear_modulus=\"6e5\"/><material name=\"stiff\" type=\"hencky_elastic\" density=\"1000\" "
+         "bulk_modulus=\"4e6\" shear_modulus=\"2.4e6\"/></materials>\n"
+         "  <bodies><body material=\"soft\"><box lower=\"0 0\" upper=\"0.7 1\"/></body>"
+         "<body material=\"stiff\"><box lower=\"0.7 0\" upper=\"1.5 1\"/></body></bodies>\n"
+         "  <integrator type=\"explicit_newmark\" time_step=\"auto\" end_time=\"0\"/>\n</periporo>\n";
+}
+
 bool is_interior(const Model& m, Index i, double margin, const Vec3& lower, const Vec3& upper) {
   const Vec3 X = m.point_vector(m.reference_position, i);
   for (int d = 0; d < m.dimension; ++d)

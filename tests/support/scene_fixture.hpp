@@ -27,6 +27,11 @@ struct Environment {
 std::string block_scene(int dimension, const std::map<std::string, std::string>& values = {},
                         const std::string& extra = "");
 
+// Two Hencky-elastic materials side by side, soft (K 1 MPa, mu 0.6 MPa) in x < 0.7 m and
+// stiff (4x) beyond, on a jittered 2D lattice (dx 0.1 m) of 1.5 m x 1 m, with
+// `correspondence` (a <correspondence> or <stabilization> element, with its newline).
+std::string two_material_scene(const std::string& correspondence);
+
 // Points whose whole horizon, and their neighbours' horizons, lie inside the block:
 // at least `margin` from every face of [lower, upper].
 bool is_interior(const Model& m, Index i, double margin, const Vec3& lower, const Vec3& upper);

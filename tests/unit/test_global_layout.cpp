@@ -13,19 +13,6 @@ using namespace periporo;
 
 namespace {
 
-// Two materials side by side (bonds across the interface carry two integration points).
-std::string two_materials(const std::string& correspondence) {
-  return "<periporo dimension=\"2\">\n  <plugins><plugin name=\"elastic\"/></plugins>\n"
-         "  <discretization spacing=\"0.1\" horizon_ratio=\"3.015\" partial_volume=\"linear\" jitter=\"0.2\"/>\n" +
-         correspondence +
-         "  <materials><material name=\"soft\" type=\"hencky_elastic\" density=\"1000\" bulk_modulus=\"1e6\" "
-         "shear_modulus=\"6e5\"/><material name=\"stiff\" type=\"hencky_elastic\" density=\"1000\" "
-         "bulk_modulus=\"4e6\" shear_modulus=\"2.4e6\"/></materials>\n"
-         "  <bodies><body material=\"soft\"><box lower=\"0 0\" upper=\"0.7 1\"/></body>"
-         "<body material=\"stiff\"><box lower=\"0.7 0\" upper=\"1.5 1\"/></body></bodies>\n"
-         "  <integrator type=\"explicit_newmark\" time_step=\"auto\" end_time=\"0\"/>\n</periporo>\n";
-}
-
 void check_identity(const std::vector<Size>& index, Size count) {
   REQUIRE(index.size() == count);
   for (Size k = 0; k < count; ++k) REQUIRE(index[k] == k);
@@ -38,7 +25,7 @@ TEST_CASE("checkpoint layout: on one rank every entry is its own one-rank index,
        {"  <correspondence type=\"bond_associated\"/>\n", "  <stabilization coefficient=\"0.1\"/>\n"}) {
     INFO(correspondence);
     testing::Environment env;
-    Scene scene = env.build(two_materials(correspondence));
+    Scene scene = env.build(testing::two_material_scene(correspondence));
     const Model& m = scene.simulation->model;
     const GlobalIndex x = global_index(m, owned_topology(m), "test.h5");
     check_identity(x.point, m.point_count());
@@ -64,7 +51,7 @@ TEST_CASE("checkpoint layout: on one rank every entry is its own one-rank index,
 
 TEST_CASE("checkpoint layout: the topology of another body is refused, naming the file") {
   testing::Environment env;
-  Scene scene = env.build(two_materials("  <correspondence type=\"bond_associated\"/>\n"));
+  Scene scene = env.build(testing::two_material_scene("  <correspondence type=\"bond_associated\"/>\n"));
   const Model& m = scene.simulation->model;
   const GlobalTopology right = owned_topology(m);
   SECTION("a neighbour changed") {

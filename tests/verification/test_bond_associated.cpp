@@ -403,16 +403,7 @@ TEST_CASE("bond-associated: two materials share their bonds, and the energy of a
   // material from its principal log strains. Both bond gradients (theory 3.1, 3.8).
   for (const char* formulation : {kBond, kBondLens}) {
   INFO(formulation);
-  const std::string xml =
-      "<periporo dimension=\"2\">\n  <plugins><plugin name=\"elastic\"/></plugins>\n"
-      "  <discretization spacing=\"0.1\" horizon_ratio=\"3.015\" partial_volume=\"linear\" jitter=\"0.2\"/>\n"
-      "  <correspondence " + std::string(formulation) + "/>\n"
-      "  <materials><material name=\"soft\" type=\"hencky_elastic\" density=\"1000\" bulk_modulus=\"1e6\" "
-      "shear_modulus=\"6e5\"/><material name=\"stiff\" type=\"hencky_elastic\" density=\"1000\" "
-      "bulk_modulus=\"4e6\" shear_modulus=\"2.4e6\"/></materials>\n"
-      "  <bodies><body material=\"soft\"><box lower=\"0 0\" upper=\"0.7 1\"/></body>"
-      "<body material=\"stiff\"><box lower=\"0.7 0\" upper=\"1.5 1\"/></body></bodies>\n"
-      "  <integrator type=\"explicit_newmark\" time_step=\"auto\" end_time=\"0\"/>\n</periporo>\n";
+  const std::string xml = testing::two_material_scene("  <correspondence " + std::string(formulation) + "/>\n");
   testing::Environment env;
   Scene scene = env.build(xml);
   Model& m = scene.simulation->model;

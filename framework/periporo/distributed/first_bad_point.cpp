@@ -26,21 +26,20 @@ void stop_every_rank(const std::string& message) {
   throw RunError("stopped with every rank: rank 0 reports why");
 }
 
-}  // namespace periporo
-
-namespace periporo {
-
-void agree_on_input_error(const std::function<void()>& work) {
-  const Communicator& comm = Communicator::world();
-  if (!comm.distributed()) return work();
+void stop_every_rank_on_input_error(const std::function<void()>& work) {
+  if (!Communicator::world().distributed()) return work();
   std::string problem;
   try {
     work();
   } catch (const InputError& e) {
     problem = e.what();
   }
+  stop_every_rank_if_any(problem);
+}
+
+void agree_on_input_error(const std::function<void()>& work) {
   try {
-    stop_every_rank_if_any(problem);
+    stop_every_rank_on_input_error(work);
   } catch (const RunError& e) {
     throw InputError(e.what());
   }

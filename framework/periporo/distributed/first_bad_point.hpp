@@ -30,7 +30,12 @@ BadPoint first_bad_point(const Model& m, Size local_first);
 // rank as stop_every_rank does, with the failure of the lowest rank that met one.
 void stop_every_rank_if_any(const std::string& failure);
 
-// Runs `work`, which may throw InputError on some ranks only (a check of the points this
+// Runs `work`, which may throw InputError on some ranks only (an expression evaluated
+// at this rank's points); on several ranks every rank then throws RunError, as
+// stop_every_rank_if_any (collective). On one rank it just runs `work`.
+void stop_every_rank_on_input_error(const std::function<void()>& work);
+
+// The same at the set-up: runs `work`, which may throw InputError on some ranks only (a check of the points this
 // rank holds); on several ranks every rank then throws InputError, rank 0 with the
 // message of the rank that met it (collective). On one rank it just runs `work`.
 void agree_on_input_error(const std::function<void()>& work);
