@@ -78,6 +78,14 @@ three=$(ranks 3 "$exe" run "$work/field_bind.xml" -o "$work/fb3" --quiet --threa
 [ ! -e "$work/fb3" ] || fail "a scene refused at the set-up wrote its folder"
 echo "displacement fields: identical on 2 and 3 ranks; failures during the run and at the set-up reported once"
 
+# A pressure on the block's top layer, which the lower ranks do not hold: the layer's
+# extent is the whole layer's on every rank.
+sed -e 's#<region name="top_platen">#<region name="top_layer"><box lower="-1 2.26" upper="2 3"/></region><region name="top_platen">#' \
+    -e 's#</boundary_conditions>#<boundary type="pressure" region="top_layer" pressure="1e4" normal="0 1"/></boundary_conditions>#' \
+    "$scene" > "$work/pressed.xml"
+grep -q 'region="top_layer"' "$work/pressed.xml" || fail "the pressed scene was not made"
+same_as_one_rank pressed "$work/pressed.xml" "points/points_000001.csv energy.csv" "4"
+
 # Example 1, coarse (dx 0.05 m, to 0.5 s, plastic everywhere, softening): Drucker-Prager
 # with cohesion softening, the confining pressure on the deformed sides (J F^-T N, from
 # each point's own F) and the second-order-work diagnostic with its nonlocal form.

@@ -28,7 +28,11 @@
   <boundary_conditions>
     <boundary name="push" type="prescribed_velocity" region="a" component="x" value="5"/>
     <boundary name="push" type="prescribed_velocity" region="b" component="x" value="-2"/>
-    <boundary type="short_range_contact" region="all"/>
+    <!-- r_c = 1.9 dx (bonded pairs are excluded, so the intact blocks feel none): each
+         point then meets several points of the other block, and the order in which
+         their forces are added matters to the last bit; k at 2 x the bond micromodulus
+         keeps the contact within the time step. -->
+    <boundary type="short_range_contact" region="all" radius="0.095" stiffness_factor="2"/>
   </boundary_conditions>
   <events><event time="0.01" remove_boundary="push"/></events>
   <outputs>
