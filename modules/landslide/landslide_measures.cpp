@@ -10,6 +10,27 @@ namespace periporo {
 
 namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// Point i's horizontal coordinate along the slope (x) and its height (y in 2D, z in 3D)
+// in a per-point array of D components. In 3D the measures see the slope from the side:
+// every y lies on the same x-height section, so a profile is the envelope over the width.
+double along(const Model& m, const std::vector<double>& v, Size i) {
+  return v[static_cast<Size>(m.dimension) * i];
+}
+double height(const Model& m, const std::vector<double>& v, Size i) {
+  const Size D = static_cast<Size>(m.dimension);
+  return v[D * i + D - 1];
+}
+}  // namespace
+
+double displacement_since(const Model& m, const std::vector<double>& start, Size i) {
+  const Size D = static_cast<Size>(m.dimension);
+  double u2 = 0;
+  for (Size d = 0; d < D; ++d) {
+    const double u = m.displacement[D * i + d] - (start.empty() ? 0.0 : start[D * i + d]);
+    u2 += u * u;
+  }
+  return std::sqrt(u2);
 }
 
 SurfaceProfile surface_profile(const Model& m, double x0, double x1, double bin) {
@@ -19,7 +40,7 @@ SurfaceProfile surface_profile(const Model& m, double x0, double x1, double bin)
   const Size bins = static_cast<Size>(std::max(1.0, std::ceil((x1 - x0) / bin)));
   p.height.assign(bins, nan);
   for (Size i = 0; i < m.point_count(); ++i) {
-    const double x = m.position[2 * i], top = m.position[2 * i + 1] + 0.5 * m.spacing;
+    const double x = along(m, m.position, i), top = height(m, m.position, i) + 0.5 * m.spacing;
     const double k = std::floor((x - x0) / bin);
     if (k < 0 || k >= static_cast<double>(bins)) continue;
     double& h = p.height[static_cast<Size>(k)];
@@ -35,8 +56,8 @@ SlopeReference slope_reference(const Model& m, double toe) {
   double x_min = 1e300, x_max = -1e300;
   r.front_x = -1e300;
   for (Size i = 0; i < m.point_count(); ++i) {
-    const double X = m.reference_position[2 * i];
-    r.plateau_height = std::max(r.plateau_height, m.reference_position[2 * i + 1] + 0.5 * m.spacing);
+    const double X = along(m, m.reference_position, i);
+    r.plateau_height = std::max(r.plateau_height, height(m, m.reference_position, i) + 0.5 * m.spacing);
     x_min = std::min(x_min, X);
     x_max = std::max(x_max, X);
     if (X <= toe) r.front_x = std::max(r.front_x, X + 0.5 * m.spacing);
@@ -47,8 +68,8 @@ SlopeReference slope_reference(const Model& m, double toe) {
   const Size columns = static_cast<Size>(std::ceil((x_max - x_min) / m.spacing)) + 2;
   top.assign(columns, -1e300);
   for (Size i = 0; i < m.point_count(); ++i) {
-    const Size k = static_cast<Size>(std::floor((m.reference_position[2 * i] - x_min) / m.spacing + 0.5));
-    top[k] = std::max(top[k], m.reference_position[2 * i + 1] + 0.5 * m.spacing);
+    const Size k = static_cast<Size>(std::floor((along(m, m.reference_position, i) - x_min) / m.spacing + 0.5));
+    top[k] = std::max(top[k], height(m, m.reference_position, i) + 0.5 * m.spacing);
   }
   for (Size k = 0; k < columns && top[k] > r.plateau_height - 0.5 * m.spacing; ++k)
     r.crest_x = x_min + (static_cast<double>(k) + 0.5) * m.spacing;
@@ -58,10 +79,8 @@ SlopeReference slope_reference(const Model& m, double toe) {
 double retrogression(const Model& m, const SlopeReference& ref, double threshold, const std::vector<double>& start) {
   double x = nan;
   for (Size i = 0; i < m.point_count(); ++i) {
-    const double ux = m.displacement[2 * i] - (start.empty() ? 0.0 : start[2 * i]);
-    const double uy = m.displacement[2 * i + 1] - (start.empty() ? 0.0 : start[2 * i + 1]);
-    const double u = std::hypot(ux, uy);
-    if (u > threshold && (std::isnan(x) || m.reference_position[2 * i] < x)) x = m.reference_position[2 * i];
+    const double X = along(m, m.reference_position, i);
+    if (displacement_since(m, start, i) > threshold && (std::isnan(x) || X < x)) x = X;
   }
   return ref.crest_x - x;
 }
@@ -69,7 +88,8 @@ double retrogression(const Model& m, const SlopeReference& ref, double threshold
 double run_out(const Model& m, const SlopeReference& ref) {
   double front = -1e300;
   for (Size i = 0; i < m.point_count(); ++i)
-    if (m.reference_position[2 * i] <= ref.toe) front = std::max(front, m.position[2 * i] + 0.5 * m.spacing);
+    if (along(m, m.reference_position, i) <= ref.toe)
+      front = std::max(front, along(m, m.position, i) + 0.5 * m.spacing);
   return front - ref.front_x;
 }
 

@@ -1,4 +1,6 @@
-// Measures of a slope failure in 2D (x horizontal, y up), from the model alone: the
+// Measures of a slope failure, x horizontal and the last axis up (y in 2D, z in 3D: in 3D
+// every y is projected on the x-z section, the slope seen from the side), from the model
+// alone: the
 // ground surface profile, the retrogression of the back scarp behind the initial crest,
 // the run-out of the toe, the apex angle of each horst (a raised block between two
 // grabens) and the collapses (peaks of the kinetic energy). Used by the `landslide`
@@ -15,7 +17,7 @@ namespace periporo {
 class Model;
 
 // The ground surface at one instant: in bins of width `bin` along x, the highest point
-// top (y + dx/2); NaN where a bin holds no point.
+// top (height + dx/2; in 3D over the whole width); NaN where a bin holds no point.
 struct SurfaceProfile {
   double x0 = 0, bin = 0;
   std::vector<double> height;
@@ -36,6 +38,9 @@ SlopeReference slope_reference(const Model& m, double toe = 1e300);
 // `threshold` since `start` (the displacement at the start of the main run, D per
 // point; empty: since the reference): positive once the failure has retreated behind
 // the crest. NaN if no point has moved that much.
+// |u_i - start_i|, the displacement of point i since `start` (D per point; empty: since
+// the reference).
+double displacement_since(const Model& m, const std::vector<double>& start, Size i);
 double retrogression(const Model& m, const SlopeReference& ref, double threshold,
                      const std::vector<double>& start = {});
 // Advance of the front (the points with X <= ref.toe) beyond its initial position.

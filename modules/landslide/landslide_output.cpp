@@ -1,4 +1,5 @@
-// The `landslide` output: measures of a 2D slope failure computed while the run goes
+// The `landslide` output: measures of a slope failure (2D, or 3D seen from the side)
+// computed while the run goes
 // (landslide_measures.hpp). On its schedule it samples the kinetic energy, the
 // retrogression and the run-out (landslide.csv); at the profile times it writes the
 // ground surface (surface_profiles.csv) and the horsts found on it (horsts.csv); at
@@ -30,14 +31,15 @@ struct SurfaceHeights {
   double left = -1e300, right = -1e300;
 };
 SurfaceHeights end_heights(const Model& m) {
+  const Size D = static_cast<Size>(m.dimension);
   double x_min = 1e300, x_max = -1e300;
   for (Size i = 0; i < m.point_count(); ++i) {
-    x_min = std::min(x_min, m.reference_position[2 * i]);
-    x_max = std::max(x_max, m.reference_position[2 * i]);
+    x_min = std::min(x_min, m.reference_position[D * i]);
+    x_max = std::max(x_max, m.reference_position[D * i]);
   }
   SurfaceHeights h;
   for (Size i = 0; i < m.point_count(); ++i) {
-    const double X = m.reference_position[2 * i], top = m.reference_position[2 * i + 1] + 0.5 * m.spacing;
+    const double X = m.reference_position[D * i], top = m.reference_position[D * i + D - 1] + 0.5 * m.spacing;
     if (X < x_min + 0.5 * m.spacing) h.left = std::max(h.left, top);
     if (X > x_max - 0.5 * m.spacing) h.right = std::max(h.right, top);
   }
@@ -92,13 +94,11 @@ class LandslideOutput final : public Output {
     return s;
   }
   static const char* summary() {
-    return "Slope-failure measures (2D): kinetic energy, retrogression, run-out, surface profiles, horst apex "
+    return "Slope-failure measures (x along the slope, the last axis up; 3D: the slope seen from the side): kinetic energy, retrogression, run-out, surface profiles, horst apex "
            "angles, collapses (peaks of kinetic energy), wall time.";
   }
 
   void bind(const SetupContext& context) override {
-    if (context.model().dimension != 2)
-      throw InputError(where_, "the landslide output is for 2D scenes (x horizontal, y up)");
     // Every rank checks the whole body (gathered once), so that all refuse it alike.
     const Model& m = whole_body(context.model(), true);
     // The measures read a slope that faces +x: the plateau (the higher ground) on the left,
@@ -143,9 +143,8 @@ class LandslideOutput final : public Output {
     std::string line;
     std::getline(start, line);  // header
     while (std::getline(start, line)) {
-      const auto comma = line.find(',');
-      start_displacement_.push_back(std::stod(line.substr(0, comma)));
-      start_displacement_.push_back(std::stod(line.substr(comma + 1)));
+      std::stringstream row(line);
+      for (std::string cell; std::getline(row, cell, ',');) start_displacement_.push_back(std::stod(cell));
     }
     if (start_displacement_.size() != m.displacement.size())
       throw RunError("restart: " + (directory / "landslide_start.csv").string() + " does not match the model");
@@ -175,9 +174,7 @@ class LandslideOutput final : public Output {
     if (!writer_) return;
     if (start_displacement_.empty()) save_start(m);
     double largest = 0;
-    for (Size i = 0; i < m.point_count(); ++i)
-      largest = std::max(largest, std::hypot(m.displacement[2 * i] - start_displacement_[2 * i],
-                                             m.displacement[2 * i + 1] - start_displacement_[2 * i + 1]));
+    for (Size i = 0; i < m.point_count(); ++i) largest = std::max(largest, displacement_since(m, start_displacement_, i));
     times_.push_back(m.time);
     kinetic_.push_back(e);
     // The farthest back the slide has reached so far: a scarp does not heal, while the
@@ -211,7 +208,7 @@ class LandslideOutput final : public Output {
     attach_retrogression(collapses, times_, retrogressions_);
     out << "collapses (peaks of the kinetic energy averaged over " << window_ << " s, above " << fraction_
         << " of the largest): " << collapses.size() << "\n";
-    write_collapses(out, collapses);
+    write_collapses(out, collapses, whole_.dimension == 2 ? "J/m" : "J");
     out << "horsts on the last profile (prominence >= " << prominence_ << " m, notches narrower than " << min_width_
         << " m filled): " << last_horsts_.size() << "\n";
     write_horsts(out, last_horsts_);
@@ -237,9 +234,10 @@ class LandslideOutput final : public Output {
                                      v.begin() + static_cast<std::ptrdiff_t>(last * per_point));
       into = everywhere ? comm.all_gather(mine) : comm.gather(mine);
     };
-    gather(m.reference_position, 2, whole_.reference_position);
-    gather(m.position, 2, whole_.position);
-    gather(m.displacement, 2, whole_.displacement);
+    const Size D = static_cast<Size>(m.dimension);
+    gather(m.reference_position, D, whole_.reference_position);
+    gather(m.position, D, whole_.position);
+    gather(m.displacement, D, whole_.displacement);
     gather(m.volume, 1, whole_.volume);
     whole_.dimension = m.dimension;
     whole_.spacing = m.spacing;
@@ -249,10 +247,11 @@ class LandslideOutput final : public Output {
     return whole_;
   }
 
-  static void write_collapses(std::ostream& out, const std::vector<Collapse>& collapses) {
+  // energy_unit: J/m in plane strain (per metre of width), J in 3D.
+  static void write_collapses(std::ostream& out, const std::vector<Collapse>& collapses, const char* energy_unit) {
     for (const auto& c : collapses) {
       out << "  t = " << c.time << " s, kinetic energy (averaged) " << c.kinetic_energy
-          << " J/m, retrogression by then " << c.retrogression << " m";
+          << ' ' << energy_unit << ", retrogression by then " << c.retrogression << " m";
       if (!std::isnan(c.added)) out << " (+" << c.added << " m)";
       out << "\n";
     }
@@ -295,8 +294,10 @@ class LandslideOutput final : public Output {
   void save_start(const Model& m) {
     start_displacement_ = m.displacement;
     std::ofstream out(directory_ / "landslide_start.csv");
-    out << "ux,uy\n" << std::setprecision(17);
-    for (Size i = 0; i < m.point_count(); ++i) out << m.displacement[2 * i] << ',' << m.displacement[2 * i + 1] << '\n';
+    out << (m.dimension == 2 ? "ux,uy\n" : "ux,uy,uz\n") << std::setprecision(17);
+    const Size D = static_cast<Size>(m.dimension);
+    for (Size i = 0; i < m.point_count(); ++i)
+      for (Size d = 0; d < D; ++d) out << m.displacement[D * i + d] << (d + 1 < D ? ',' : '\n');
     if (!out) throw RunError("could not write " + (directory_ / "landslide_start.csv").string());
   }
 

@@ -254,6 +254,23 @@ TEST_CASE("a pressure region deeper than its layer thickness is refused") {
   CHECK(error_of(replaced(xml, "normal=\"1 0\"", "normal=\"1 0\" layer_thickness=\"0.3\"")) == "(no error)");
 }
 
+TEST_CASE("extrusions: 3D only, of 2D sections only, with a positive length; 2D shapes in 3D only inside one") {
+  const std::string box3 = "<box lower=\"0 0 0\" upper=\"1 1 1\"/>";
+  const std::string scene3 = testing::block_scene(3, {{"spacing", "0.25"}});
+  const auto in3 = [&](const std::string& shape) { return error_of(replaced(scene3, box3, shape)); };
+  const std::string triangle = "<polygon points=\"0 0  1 0  0 1\"/>";
+  CHECK(in3("<extrusion from=\"0\" to=\"1\">" + triangle + "</extrusion>") == "(no error)");
+  CHECK(in3("<extrusion from=\"0\" to=\"1\"><strip points=\"0 0.5  1 0.5\" width=\"0.5\"/></extrusion>") == "(no error)");
+  CHECK_THAT(in3(triangle), Contains("test.xml:8: <polygon>") && Contains("in 3D, put it in an <extrusion>"));
+  CHECK_THAT(in3("<extrusion from=\"0\" to=\"1\">" + box3 + "</extrusion>"),
+             Contains("test.xml:8: <box>") && Contains("takes <polygon> and <strip> sections (x z pairs), not <box>"));
+  CHECK_THAT(in3("<extrusion from=\"1\" to=\"1\">" + triangle + "</extrusion>"),
+             Contains("test.xml:8: <extrusion>") && Contains("'to'") && Contains("must exceed 'from'"));
+  CHECK_THAT(in3("<extrusion from=\"0\" to=\"1\"></extrusion>"), Contains("needs at least one shape"));
+  CHECK_THAT(error_of(replaced(good, "<box lower=\"0 0\" upper=\"2 1\"/>", "<extrusion from=\"0\" to=\"1\">" + triangle + "</extrusion>")),
+             Contains("test.xml:8: <extrusion>") && Contains("makes a 3D shape; this scene is 2D"));
+}
+
 TEST_CASE("a lattice beyond the size limits is refused before it is built") {
   CHECK_THAT(error_of(testing::block_scene(2, {{"spacing", "1e-7"}})),
              Contains("test.xml:8: <bodies>") && Contains("more than the limit of 5e+07 points: check the spacing"));

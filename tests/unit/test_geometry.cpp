@@ -47,3 +47,21 @@ TEST_CASE("the first body owns overlapping cells") {
   CHECK(points.size() == 150);
   CHECK(std::count(points.body.begin(), points.body.end(), 0) == 100);
 }
+
+TEST_CASE("an extrusion is its x-z section repeated along y") {
+  LatticeSpec spec;
+  spec.dimension = 3;
+  spec.spacing = 0.1;
+  // The triangle of the test above, now in the x-z plane, 0.3 deep in y: its 45 cells in
+  // each of the 3 layers; none lies in the mirror triangle, which only x-y would fill.
+  auto prism = make_extrusion(make_polygon({{0, 0}, {1, 0}, {0, 1}}), 0.0, 0.3);
+  const auto points = generate_lattice(spec, {prism.get()});
+  CHECK(points.size() == 3 * 45);
+  CHECK(prism->contains(Vec3(0.2, 0.15, 0.7)));
+  CHECK_FALSE(prism->contains(Vec3(0.2, 0.35, 0.7)));   // beyond 'to'
+  CHECK_FALSE(prism->contains(Vec3(0.2, -0.05, 0.7)));  // before 'from'
+  CHECK_FALSE(prism->contains(Vec3(0.7, 0.15, 0.7)));   // (x, z) outside the section
+  const Bounds b = prism->bounds();
+  CHECK(b.lower.isApprox(Vec3(0, 0, 0)));
+  CHECK(b.upper.isApprox(Vec3(1, 0.3, 1)));
+}

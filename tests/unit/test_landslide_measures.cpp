@@ -173,3 +173,37 @@ TEST_CASE("landslide measures: a slope facing -x is refused at the output, one f
                                                  Catch::Contains("the slope faces -x") &&
                                                  Catch::Contains("mirror the scene in x"));
 }
+
+TEST_CASE("landslide measures: a 3D slope, an extruded section, is measured as its section seen from the side") {
+  // The lattice slope of the test above extruded 1.5 m along y (z up), and the same moves:
+  // the measures must equal the 2D section's. Then one y layer alone moves further back,
+  // and the retrogression follows the farthest layer (the envelope over the width).
+  testing::Environment env;
+  std::string xml = testing::block_scene(3, {{"spacing", "0.5"}, {"upper", "1 1 1"}});
+  xml.replace(xml.find("<box lower=\"0 0 0\" upper=\"1 1 1\"/>"), 34,
+              "<extrusion from=\"0\" to=\"1.5\"><polygon points=\"0 0  14 0  10 4  0 4\"/></extrusion>");
+  Scene scene = env.build(xml);
+  Model& m = scene.simulation->model;
+  const SlopeReference ref = slope_reference(m);
+  CHECK(ref.plateau_height == Approx(4.0));
+  CHECK(ref.crest_x == Approx(10.0).margin(0.5));
+  CHECK(ref.front_x == Approx(14.0).margin(0.5));
+  CHECK(std::isnan(retrogression(m, ref, 0.1)));
+  const auto X = [&](Size i) { return m.point_vector(m.reference_position, static_cast<Index>(i)); };
+  for (Size i = 0; i < m.point_count(); ++i)
+    if (X(i).x() > 8) m.displacement[3 * i] = 1.0;
+  m.update_positions();
+  CHECK(retrogression(m, ref, 0.5) == Approx(ref.crest_x - 8.25).margin(1e-9));
+  CHECK(run_out(m, ref) == Approx(1.0));
+  // Only the z displacement of the middle layer (y in [0.5, 1)) moves points with
+  // 6 < X < 8 by 0.6 m: farther back, and seen through the z component alone.
+  for (Size i = 0; i < m.point_count(); ++i)
+    if (X(i).x() > 6 && X(i).x() < 8 && X(i).y() > 0.5 && X(i).y() < 1) m.displacement[3 * i + 2] = -0.6;
+  m.update_positions();
+  CHECK(retrogression(m, ref, 0.5) == Approx(ref.crest_x - 6.25).margin(1e-9));
+  // The profile is the highest point of each x bin over the width: unchanged where the
+  // other layers stand, so the sunk layer does not lower it.
+  const SurfaceProfile p = surface_profile(m, 0, 16, 0.5);
+  CHECK(p.height[14] == Approx(4.0));  // x in [7, 7.5)
+  CHECK(std::isnan(p.height[31]));     // beyond the front (x = 15.75 after the 1 m move)
+}

@@ -118,3 +118,33 @@ TEST_CASE("linear elasticity with an initial stress: P = sigma_0 + C : eps deriv
   evaluate(Mat3::Identity(), at_rest);
   CHECK((at_rest - sigma0).norm() < 1e-12 * sigma0.norm());
 }
+
+TEST_CASE("a geostatic stress under a sloping ground in 3D: the section's H(x), z up, the same for every y") {
+  // A slope section (plateau 4 m high to x = 10, 45 deg down to x = 14) extruded 1.5 m
+  // along y. Each point must hold, at F = 1, sigma_zz = -rho g (H(x) - z) with the
+  // ground H(x) of the surface pairs, and sigma_xx = sigma_yy = K0 sigma_zz (dry).
+  const std::string initial =
+      "<initial_stress type=\"geostatic\" surface=\"0 4; 10 4; 14 0\" K0=\"0.5\" gravity=\"9.81\"/>\n";
+  testing::Environment env;
+  std::string xml = testing::block_scene(3, {{"spacing", "0.5"}, {"upper", "1 1 1"}}, initial);
+  xml.replace(xml.find("<box lower=\"0 0 0\" upper=\"1 1 1\"/>"), 34,
+              "<extrusion from=\"0\" to=\"1.5\"><polygon points=\"0 0  14 0  10 4  0 4\"/></extrusion>");
+  Scene scene = env.build(xml);
+  Model& m = scene.simulation->model;
+  m.compute_internal_force(0.0);
+  double worst = 0, deepest = 0;
+  for (Size i = 0; i < m.point_count(); ++i) {
+    const Vec3 X = m.point_vector(m.reference_position, static_cast<Index>(i));
+    const double ground = X.x() <= 10 ? 4.0 : 4.0 - (X.x() - 10);
+    const double sigma_v = -1000 * 9.81 * std::max(0.0, ground - X.z());
+    const Mat3 expected = Vec3(0.5 * sigma_v, 0.5 * sigma_v, sigma_v).asDiagonal();
+    worst = std::max(worst, (m.piola_stress[i] - expected).norm());
+    deepest = std::min(deepest, sigma_v);
+  }
+  // Three layers of the 2D section's cells.
+  std::string section = testing::block_scene(2, {{"spacing", "0.5"}, {"upper", "1 1"}});
+  section.replace(section.find("<box lower=\"0 0\" upper=\"1 1\"/>"), 30, "<polygon points=\"0 0  14 0  10 4  0 4\"/>");
+  CHECK(m.point_count() == 3 * env.build(section).simulation->model.point_count());
+  CHECK(deepest < -3.5 * 1000 * 9.81);
+  CHECK(worst < 1e-9 * std::abs(deepest));
+}

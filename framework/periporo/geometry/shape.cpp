@@ -101,6 +101,23 @@ class Difference final : public Shape {
   std::vector<ShapePtr> removed_;
 };
 
+// The section sees (x, z) as its (x, y).
+class Extrusion final : public Shape {
+ public:
+  Extrusion(ShapePtr section, double y0, double y1) : section_(std::move(section)), y0_(y0), y1_(y1) {}
+  bool contains(const Vec3& p) const override {
+    return p.y() >= y0_ && p.y() <= y1_ && section_->contains(Vec3(p.x(), p.z(), 0.0));
+  }
+  Bounds bounds() const override {
+    const Bounds s = section_->bounds();
+    return {Vec3(s.lower.x(), y0_, s.lower.y()), Vec3(s.upper.x(), y1_, s.upper.y())};
+  }
+
+ private:
+  ShapePtr section_;
+  double y0_, y1_;
+};
+
 }  // namespace
 
 ShapePtr make_box(const Vec3& lower, const Vec3& upper) {
@@ -142,6 +159,9 @@ ShapePtr make_polygon(std::vector<Eigen::Vector2d> vertices) {
 }
 ShapePtr make_ball(const Vec3& centre, double radius) {
   return std::make_unique<Ball>(centre, radius);
+}
+ShapePtr make_extrusion(ShapePtr section, double y0, double y1) {
+  return std::make_unique<Extrusion>(std::move(section), y0, y1);
 }
 ShapePtr make_union(std::vector<ShapePtr> parts) { return std::make_unique<Union>(std::move(parts)); }
 ShapePtr make_difference(ShapePtr base, std::vector<ShapePtr> removed) {

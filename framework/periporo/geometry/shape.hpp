@@ -1,5 +1,6 @@
 // Solid geometry for building lattices and selecting regions: boxes, polygons,
-// strips along polylines, circles (spheres in 3D), and their unions and differences.
+// strips along polylines, circles (spheres in 3D), extrusions of a 2D section into 3D,
+// and their unions and differences.
 #pragma once
 
 #include <memory>
@@ -35,6 +36,10 @@ ShapePtr make_polygon(std::vector<Eigen::Vector2d> vertices);
 ShapePtr make_strip(std::vector<Eigen::Vector2d> vertices, double half_width);
 // Disk (2D) or ball (3D).
 ShapePtr make_ball(const Vec3& centre, double radius);
+// A 3D prism: the points (x, y, z) with y0 <= y <= y1 whose (x, z) lies in `section`, a
+// 2D shape read in the x-z plane (its second coordinate is z). A plane-strain section
+// (x horizontal, second axis up) becomes a 3D body of finite width along y, with z up.
+ShapePtr make_extrusion(ShapePtr section, double y0, double y1);
 ShapePtr make_union(std::vector<ShapePtr> parts);
 // The first shape minus all the others.
 ShapePtr make_difference(ShapePtr base, std::vector<ShapePtr> removed);

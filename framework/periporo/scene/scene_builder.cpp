@@ -191,8 +191,12 @@ class SceneReader : private ElementReader {
     }
   }
 
-  ShapePtr read_shape(const pugi::xml_node& n) const {
+  // section: n lies inside an <extrusion>, a 2D shape in the x-z plane of a 3D scene.
+  ShapePtr read_shape(const pugi::xml_node& n, bool section = false) const {
     const std::string kind = n.name();
+    if (section && kind != "polygon" && kind != "strip")
+      throw InputError(where(n), "<extrusion> takes <polygon> and <strip> sections (x z pairs), not <" + kind + ">");
+    const bool planar = dimension_ == 2 || section;
     if (kind == "box") {
       const Parameters p = params(n, scene_schema::box());
       const Vec3 lo = to_point(p.real_list("lower")), hi = to_point(p.real_list("upper"));
@@ -201,7 +205,7 @@ class SceneReader : private ElementReader {
       return make_box(lo, hi);
     }
     if (kind == "polygon") {
-      if (dimension_ != 2) throw InputError(where(n), "<polygon> is available in 2D scenes only");
+      if (!planar) throw InputError(where(n), "<polygon> is a 2D shape: in 3D, put it in an <extrusion>");
       const Parameters p = params(n, scene_schema::polygon());
       const auto& v = p.real_list("points");
       if (v.size() % 2 != 0 || v.size() < 6)
@@ -211,7 +215,7 @@ class SceneReader : private ElementReader {
       return make_polygon(std::move(vertices));
     }
     if (kind == "strip") {
-      if (dimension_ != 2) throw InputError(where(n), "<strip> is available in 2D scenes only");
+      if (!planar) throw InputError(where(n), "<strip> is a 2D shape: in 3D, put it in an <extrusion>");
       const Parameters p = params(n, scene_schema::strip());
       const auto& v = p.real_list("points");
       if (v.size() % 2 != 0 || v.size() < 4) p.fail("points", "needs at least two vertices given as x y pairs");
@@ -229,6 +233,14 @@ class SceneReader : private ElementReader {
       const Parameters p = params(n, scene_schema::ball());
       return make_ball(to_point(p.real_list("centre")), p.real("radius"));
     }
+    if (kind == "extrusion") {
+      if (dimension_ != 3) throw InputError(where(n), "<extrusion> makes a 3D shape; this scene is 2D");
+      const Parameters p = params(n, scene_schema::extrusion());
+      if (!(p.real("to") > p.real("from"))) p.fail("to", "must exceed 'from'");
+      std::vector<ShapePtr> sections = read_shapes(n, true);
+      ShapePtr section = sections.size() == 1 ? std::move(sections.front()) : make_union(std::move(sections));
+      return make_extrusion(std::move(section), p.real("from"), p.real("to"));
+    }
     if (kind == "union" || kind == "difference") {
       params(n, scene_schema::none());
       std::vector<ShapePtr> parts = read_shapes(n);
@@ -240,11 +252,11 @@ class SceneReader : private ElementReader {
     throw std::logic_error("read_shape called on <" + kind + ">");
   }
 
-  std::vector<ShapePtr> read_shapes(const pugi::xml_node& parent) const {
+  std::vector<ShapePtr> read_shapes(const pugi::xml_node& parent, bool section = false) const {
     expect_children(parent, shape_names());
     std::vector<ShapePtr> shapes;
     for (const auto& child : parent.children())
-      if (child.type() == pugi::node_element) shapes.push_back(read_shape(child));
+      if (child.type() == pugi::node_element) shapes.push_back(read_shape(child, section));
     if (shapes.empty())
       throw InputError(where(parent), "needs at least one shape: " + join(shape_names()));
     return shapes;
@@ -256,7 +268,7 @@ class SceneReader : private ElementReader {
   }
 
   static std::vector<std::string> shape_names() {
-    return {"box", "polygon", "strip", "circle", "sphere", "union", "difference"};
+    return {"box", "polygon", "strip", "circle", "sphere", "extrusion", "union", "difference"};
   }
 
   void read_bodies_and_lattice(Model& m) {
@@ -647,9 +659,7 @@ class SceneReader : private ElementReader {
     const auto& surface = p.real_list("surface");
     if (surface.size() == 1) {
       field.surface = {{0.0, surface[0]}};
-    } else if (dimension_ == 3) {
-      p.fail("surface", "must be one height in 3D");
-    } else {
+    } else {  // H(x); in 3D the same along y (a section extruded along y)
       if (surface.size() % 2 != 0) p.fail("surface", "must hold one height or (x, H) pairs");
       for (std::size_t k = 0; k < surface.size(); k += 2) {
         if (k > 0 && !(surface[k] > surface[k - 2])) p.fail("surface", "x must increase from pair to pair");
@@ -999,8 +1009,11 @@ std::vector<SceneElementDoc> scene_element_docs() {
       {"periporo/regions/region", "A named selection of points: those whose reference position "
                                   "lies in the union of its shapes. 'all' is predefined.", region()},
       {"box", "Shape: axis-aligned box.", box()},
-      {"polygon", "Shape: closed polygon (2D).", polygon()},
-      {"strip", "Shape: the points within width/2 of an open polyline (2D), e.g. a skin along a slope face.", strip()},
+      {"polygon", "Shape: closed polygon (2D; in 3D, an <extrusion>'s x-z section).", polygon()},
+      {"strip", "Shape: the points within width/2 of an open polyline (2D; in 3D, an <extrusion>'s x-z section), "
+                "e.g. a skin along a slope face.", strip()},
+      {"extrusion", "Shape (3D): a prism, its <polygon> or <strip> children (x z pairs: a vertical section) "
+                    "extruded along y from 'from' to 'to'.", extrusion()},
       {"circle / sphere", "Shape: disk (2D) or ball (3D).", ball()},
       {"union / difference", "Shape: union of the child shapes; first child minus the others.",
        none()},

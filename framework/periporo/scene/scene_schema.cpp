@@ -95,14 +95,21 @@ ParameterSchema box() {
 
 ParameterSchema polygon() {
   ParameterSchema s;
-  s.real_list("points", "m", "Vertices 'x1 y1; x2 y2; ...' in order (2D only).");
+  s.real_list("points", "m", "Vertices 'x1 y1; x2 y2; ...' in order (inside an <extrusion>: x z pairs).");
   return s;
 }
 
 ParameterSchema strip() {
   ParameterSchema s;
-  s.real_list("points", "m", "Vertices 'x1 y1; x2 y2; ...' of an open polyline (2D only).");
+  s.real_list("points", "m", "Vertices 'x1 y1; x2 y2; ...' of an open polyline (inside an <extrusion>: x z pairs).");
   s.real("width", "m", "Full width: points within width/2 of the polyline belong to it.").positive();
+  return s;
+}
+
+ParameterSchema extrusion() {
+  ParameterSchema s;
+  s.real("from", "m", "Lowest y of the prism.");
+  s.real("to", "m", "Highest y of the prism.");
   return s;
 }
 
@@ -129,7 +136,7 @@ ParameterSchema initial_stress() {
   s.string("region", "Region whose points start stressed ('all' for every point).").default_value("all");
   s.real_list("surface", "m", "geostatic: ground surface, one height (level ground), or 'x1 H1; x2 H2; ...' "
                               "pairs with increasing x (piecewise linear, constant beyond the ends). "
-                              "The vertical axis is y in 2D, z in 3D.")
+                              "The vertical axis is y in 2D, z in 3D (where H(x) is the same for every y).")
       .optional();
   s.real("K0", "", "geostatic: coefficient of earth pressure at rest, sigma_h / sigma_v.").positive().optional();
   s.real_list("stress", "Pa", "uniform: the Cauchy stress, tension positive, as 'xx yy zz xy' in 2D (zz the "

@@ -15,6 +15,7 @@ ParameterSchema region();
 ParameterSchema box();
 ParameterSchema polygon();
 ParameterSchema strip();
+ParameterSchema extrusion();
 ParameterSchema ball();
 ParameterSchema checkpoint();
 ParameterSchema initial_stress();

@@ -16,7 +16,8 @@ class Model;
 // Geostatic field (docs/theory.md 6.4), tension positive: sigma_v = -rho g (H(x) - y) below
 // the ground surface H(x) (zero above it), sigma_h = K0 sigma_v on the horizontal axes.
 // The vertical axis is y in 2D and z in 3D; H(x) is piecewise linear through
-// `surface` (x, H) pairs sorted by x, constant beyond its ends.
+// `surface` (x, H) pairs sorted by x, constant beyond its ends (in 3D the same for
+// every y: a section extruded along y).
 // With water_density > 0 the field is the total stress of a saturated soil with a water
 // table at the ground surface (an undrained total-stress analysis): pore pressure
 // u = rho_w g depth, K0 acts on the effective stresses, sigma_h = K0 (sigma_v + u) - u.
