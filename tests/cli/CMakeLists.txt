@@ -15,6 +15,10 @@ periporo_cli_test("unknown command" 2 "unknown command 'rnu'" -- rnu)
 periporo_cli_test("check a valid scene" 0 "ok: the scene is valid" -- check ${PROJECT_SOURCE_DIR}/examples/tutorial/compression_block.xml)
 periporo_cli_test("run the tutorial" 0 "done .* steps" -- run ${PROJECT_SOURCE_DIR}/examples/tutorial/compression_block.xml --set integrator.end_time=0.02 -o @OUT@)
 periporo_cli_test("check lists stages and events" 0 "event +t = 0 s: remove boundary conditions .retaining." -- check ${PROJECT_SOURCE_DIR}/examples/sainte_monique/sainte_monique.xml)
+# The 3D slope (coarse): its retaining strip ends at the smooth side walls, where the
+# strip's and the body's families share a cut across y; that is no thin layer.
+periporo_cli_test("check the 3D slope without a thin-layer warning at its side walls" 0 "ok: the scene is valid" -- check ${PROJECT_SOURCE_DIR}/examples/sainte_monique/sainte_monique_3d.xml --set parameters.dx=1.5 --set parameters.width=30)
+set_tests_properties("cli: check the 3D slope without a thin-layer warning at its side walls" PROPERTIES FAIL_REGULAR_EXPRESSION "warning")
 periporo_cli_test("a parameter override with a typo is refused" 2 "parameter .dx.: .*unknown name .dxx." -- check ${PROJECT_SOURCE_DIR}/examples/sainte_monique/sainte_monique.xml --set parameters.dx=dxx)
 periporo_cli_test("bad attribute writes nothing" 2 "bad_attribute.xml:16: <material>: unknown attribute 'bulk_modulos'" -- run ${data}/bad_attribute.xml -o @OUT@)
 periporo_cli_test("unknown type lists names" 2 "unknown boundary condition type 'prescribed_velocty' \\(did you mean 'prescribed_velocity'\\?\\).*known: body_force, frictional_plane, prescribed_displacement, prescribed_displacement_field, prescribed_velocity, pressure, rigid_platen, short_range_contact, traction" -- run ${data}/unknown_type.xml -o @OUT@)

@@ -24,15 +24,24 @@ std::vector<char> bonded_to(const Model& m, const std::vector<char>& held, const
 ThinLayer thin_layer_points(const Model& m, const std::vector<char>& held, const std::vector<char>& free) {
   const Size N = m.point_count();
   const auto X = [&](Size i) { return m.point_vector(m.reference_position, static_cast<Index>(i)); };
-  // Where the body lies, seen from a layer point: the sum of unit vectors to the free
-  // points of its family; with the bond-associated formulation, for the layer points
-  // bonded to these (their families enter the bond gradients), the sum of theirs.
+  // Where the body lies, seen from a layer point: the mean unit vector to the free points
+  // of its family minus the mean unit vector to the layer's points in it. A free side of
+  // the body that the layer ends at (a side wall, a platen's corner) cuts both sets
+  // alike, so its bias cancels. With the bond-associated formulation, for the layer
+  // points bonded to these (their families enter the bond gradients), the sum of theirs.
   const std::vector<char> first = bonded_to(m, held, free);
   std::vector<Vec3> body(N, Vec3::Zero());
   for (Size i = 0; i < N; ++i) {
     if (!first[i]) continue;
-    for (Size b = m.bonds.offset[i]; b < m.bonds.offset[i + 1]; ++b)
-      if (free[m.bonds.neighbor[b]]) body[i] += (X(m.bonds.neighbor[b]) - X(i)).normalized();
+    Vec3 to_free = Vec3::Zero(), to_layer = Vec3::Zero();
+    int n_free = 0, n_layer = 0;
+    for (Size b = m.bonds.offset[i]; b < m.bonds.offset[i + 1]; ++b) {
+      const Size j = static_cast<Size>(m.bonds.neighbor[b]);
+      const Vec3 e = (X(j) - X(i)).normalized();
+      if (free[j]) to_free += e, ++n_free;
+      if (held[j]) to_layer += e, ++n_layer;
+    }
+    body[i] = to_free / n_free - (n_layer > 0 ? Vec3(to_layer / n_layer) : Vec3::Zero());
   }
   std::vector<char> reached = first;
   if (m.on_bonds()) {
