@@ -64,14 +64,14 @@ def plot_profiles(folder, prefix, window, title, field=None):
     print("wrote", out)
 
 
-def plot_history(folder, prefix, title, collapses):
+def plot_history(folder, prefix, title, collapses, energy_unit="kJ/m"):
     data = rows(folder / "landslide.csv")
     t = [float(r["time"]) for r in data]
     fig, (a, b) = plt.subplots(2, 1, figsize=(9, 5.5), sharex=True)
     a.plot(t, [float(r["kinetic_energy"]) / 1e3 for r in data], color="k", lw=1)
     for c in collapses:
         a.axvline(c, color="tab:red", lw=0.8, ls="--")
-    a.set_ylabel("kinetic energy (kJ/m)")
+    a.set_ylabel(f"kinetic energy ({energy_unit})")
     a.set_title(title + ": kinetic energy (dashed: detected collapses)")
     retro = [float(r["retrogression"]) if r["retrogression"] not in ("nan", "-nan") else math.nan for r in data]
     b.plot(t, retro, label="retrogression (crest to back scarp)")

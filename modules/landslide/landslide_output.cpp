@@ -113,6 +113,7 @@ class LandslideOutput final : public Output {
       throw InputError(where_, why.str());
     }
     reference_ = slope_reference(m, toe_);
+    dimension_ = m.dimension;
     if (prominence_ == 0) prominence_ = 2 * m.spacing;
     if (min_width_ < 0) min_width_ = m.horizon;
   }
@@ -208,7 +209,7 @@ class LandslideOutput final : public Output {
     attach_retrogression(collapses, times_, retrogressions_);
     out << "collapses (peaks of the kinetic energy averaged over " << window_ << " s, above " << fraction_
         << " of the largest): " << collapses.size() << "\n";
-    write_collapses(out, collapses, whole_.dimension == 2 ? "J/m" : "J");
+    write_collapses(out, collapses, dimension_ == 2 ? "J/m" : "J");
     out << "horsts on the last profile (prominence >= " << prominence_ << " m, notches narrower than " << min_width_
         << " m filled): " << last_horsts_.size() << "\n";
     write_horsts(out, last_horsts_);
@@ -323,6 +324,7 @@ class LandslideOutput final : public Output {
 
   SourceLocation where_;
   bool writer_ = Communicator::world().rank() == 0;
+  int dimension_ = 2;  // of the scene (the energy unit: J/m in plane strain, J in 3D)
   Model whole_;  // the gathered body (distributed runs only)
   std::vector<double> profile_times_;
   double toe_;

@@ -3,7 +3,7 @@
 # A distributed run (docs/parallel.md) must give the files of a one-rank run byte for
 # byte: the tutorial block on 1 (no mpirun), 2, 3 and 4 ranks (oversubscribed), a
 # coarse example 1 on 2, 3 and 4, a coarse example 2 on 2 and 3 (also with bond failure
-# and contact), two blocks colliding through contact and a 3D bar with bond failure on
+# and contact, and in 3D), two blocks colliding through contact and a 3D bar with bond failure on
 # 2, 3 and 4. An instability on several ranks stops every rank with exit 1, names the point a one-rank
 # run names, and leaves the last good state; what does not run on several ranks yet is
 # refused with exit 2. A run stopped on some number of ranks writes the one-rank
@@ -139,6 +139,25 @@ sed -e 's#<correspondence type="bond_associated"/>#<correspondence type="bond_as
 grep -q short_range_contact "$work/slope_failure.xml" && grep -q bond_failure "$work/slope_failure.xml" ||
   fail "the slope with bond failure and contact was not made"
 same_as_one_rank slope_failure "$work/slope_failure.xml" "$files" "2 3"
+
+# Example 2 in 3D, coarse (dx 3 m, 12 m wide): the extruded section between smooth side
+# walls, point formulation, its short stage and the first second after the release;
+# the landslide measures of the slab seen from the side.
+slope3d=$work/slope3d.xml
+python3 - "$src/examples/sainte_monique/sainte_monique_3d.xml" "$slope3d" <<'PY'
+import re, sys
+s = open(sys.argv[1]).read()
+s = re.sub(r"<outputs>.*</outputs>", """<outputs>
+    <output type="point_table" at="0 1" fields="displacement velocity stress material_fields"/>
+    <output type="energy_history" every="0.05"/>
+    <output type="landslide" every="0.05" profiles_at="0 1" toe="${face_foot}"/>
+  </outputs>""", s, flags=re.S)
+s = s.replace('dx="0.75"', 'dx="3"').replace('width="69"', 'width="12"').replace('equilibration="10"', 'equilibration="1"')
+s = s.replace('end_time="38"', 'end_time="1"')
+open(sys.argv[2], "w").write(s)
+PY
+same_as_one_rank slope3d "$slope3d" "points/points_000000.csv points/points_000001.csv energy.csv stages.csv
+  landslide.csv surface_profiles.csv landslide_start.csv" "2 3"
 
 # Two blocks collide through contact, each on its own rank on 2 ranks, their contact
 # faces farther apart than the ghost layer at the start.

@@ -19,6 +19,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "modules/landslide/landslide_measures.hpp"
 #include "periporo/base/temporary_directory.hpp"
@@ -31,6 +33,7 @@ namespace {
 
 const std::filesystem::path examples = std::filesystem::path(PERIPORO_SOURCE_DIR) / "examples/sainte_monique";
 const std::filesystem::path scene_file = examples / "sainte_monique.xml";
+const std::filesystem::path scene_file_3d = examples / "sainte_monique_3d.xml";
 
 Scene build(const std::vector<std::string>& overrides, const std::filesystem::path& file = scene_file) {
   testing::Environment env;
@@ -48,8 +51,9 @@ struct SlideHistory {
   double early = std::nan(""), later = -1e9, front = 0, end_time = 0;
 };
 
-SlideHistory run_slide(const std::vector<std::string>& overrides, const char* scratch_name) {
-  Scene scene = build(overrides);
+SlideHistory run_slide(const std::vector<std::string>& overrides, const char* scratch_name,
+                       const std::filesystem::path& file = scene_file) {
+  Scene scene = build(overrides, file);
   Simulation& sim = *scene.simulation;
   const Model& m = sim.model;
   SlideHistory h;
@@ -149,6 +153,44 @@ TEST_CASE("Sainte-Monique, coarse, weakening base: the slide outruns the force b
   CHECK(h.later > 1.5 * peak_bound);     // measured 86 m
   CHECK(h.front > 10);                   // measured 18.1 m
   CHECK(h.end_time == Approx(8));        // no instability stopped the run
+}
+
+TEST_CASE("Sainte-Monique in 3D, coarse: the slab between smooth side walls slides as its plane-strain section") {
+  // examples/sainte_monique/sainte_monique_3d.xml: the section extruded 18 m along y
+  // between smooth walls, each a plane of symmetry, so the slab must fail as the 2D
+  // section does (the 2D scene on the 3D scene's point formulation and time step).
+  // Both at dx = 3 m with the same shortened stage (3 s), 6 s after the release; the 2D
+  // and 3D lattices, families, stress updates and walls are separate computations. The
+  // retrogression is quantised by the lattice (a column's X): equal within one spacing.
+  // The run-out may differ by the walls' nonlocal skin (their families are cut across
+  // y): 5 % (measured 1.0 %; 0.2 % at dx = 1.5 m over 38 s: docs/examples/sainte_monique_3d.md).
+  const std::vector<std::string> common = {"parameters.dx=3", "parameters.equilibration=3",
+                                           "stages/stage[equilibration].equilibrium_tolerance=1",
+                                           "integrator.end_time=6"};
+  std::vector<std::string> slab = common, section = common;
+  slab.push_back("parameters.width=18");
+  section.push_back("parameters.safety=0.8");
+  const SlideHistory h3 = run_slide(slab, "periporo_slope_3d", scene_file_3d);
+  // The 2D scene on the point formulation: its <correspondence> swapped for the 3D
+  // scene's split penalty, through a copy of the file.
+  const TemporaryDirectory scratch("periporo_slope_2d_point");
+  std::string xml;
+  {
+    std::ifstream in(scene_file);
+    xml.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::string bond = "<correspondence type=\"bond_associated\"/>";
+  REQUIRE(xml.find(bond) != std::string::npos);
+  xml.replace(xml.find(bond), bond.size(), "<stabilization coefficient=\"0.5\" modulus=\"split\"/>");
+  const std::filesystem::path point_file = scratch.path() / "sainte_monique_point.xml";
+  std::ofstream(point_file) << xml;
+  const SlideHistory h2 = run_slide(section, "periporo_slope_2d", point_file);
+  INFO("3D: retrogression " << h3.later << " m, run-out " << h3.front << " m; 2D: " << h2.later << " m, " << h2.front
+                            << " m");
+  CHECK(h3.end_time == Approx(6));
+  CHECK(h2.later > 2 * 17.0);  // the section does fail (97.5 m)
+  CHECK(std::abs(h3.later - h2.later) <= 3.0 + 1e-9);
+  CHECK(std::abs(h3.front - h2.front) <= 0.05 * h2.front);
 }
 
 TEST_CASE("Sainte-Monique saturated: the equilibrated start is geostatic with a hydrostatic pore pressure, and the "
