@@ -85,58 +85,73 @@ def plot_history(folder, prefix, title, collapses, energy_unit="kJ/m"):
     print("wrote", out)
 
 
+def draw_panels(panels, dx, window, label, suptitle, out, cap=None):
+    """One panel per snapshot (t, x, height, value), each point a square one cell wide,
+    on one colour scale (capped at `cap`)."""
+    marker = (0.9 * dx * 560.0 / (window[1] - window[0])) ** 2
+    top = max(max(v) for _, _, _, v in panels) or 1.0
+    if cap is not None:
+        top = min(top, cap)
+    fig, axes = plt.subplots(len(panels), 1, figsize=(11, 1.6 * len(panels) + 0.8), sharex=True)
+    axes = list(axes) if len(panels) > 1 else [axes]
+    for ax, (t, x, height, v) in zip(axes, panels):
+        sc = ax.scatter(x, height, c=v, s=marker, vmin=0, vmax=top, cmap="viridis", marker="s", linewidths=0)
+        ax.set_xlim(*window)
+        ax.set_ylim(-1, 20)
+        ax.set_aspect("equal")
+        ax.set_ylabel(f"t = {t:.3g} s", fontsize=8)
+        ax.tick_params(labelsize=7)
+    axes[-1].set_xlabel("x (m)")
+    fig.colorbar(sc, ax=axes, shrink=0.8, label=label)
+    fig.suptitle(suptitle, fontsize=10)
+    fig.savefig(out, dpi=130)
+    print("wrote", out)
+
+
+FIELDS = (("equivalent_plastic_shear_strain", "equivalent plastic shear strain", 1.0),
+          ("displacement_magnitude", "displacement magnitude (m)", None))
+
+
 def plot_fields(folder, prefix, window, title):
     index = rows(folder / "points_index.csv")
-    snaps = []
-    for r in index:
-        table = rows(folder / r["file"])
-        snaps.append((float(r["time"]), table))
-    for field, label in (("equivalent_plastic_shear_strain", "equivalent plastic shear strain"),
-                         ("displacement_magnitude", "displacement magnitude (m)")):
-        values = []
-        for _, table in snaps:
+    snaps = [(float(r["time"]), rows(folder / r["file"])) for r in index]
+    # The lattice spacing from the reference positions, for a marker one cell wide.
+    xs = sorted({round(float(p["Xx"]), 6) for p in snaps[0][1]})
+    dx = min(b - a for a, b in zip(xs, xs[1:])) if len(xs) > 1 else 1.0
+    for field, label, cap in FIELDS:
+        panels = []
+        for t, table in snaps:
             if field == "displacement_magnitude":
-                values.append([math.hypot(float(p["displacement_x"]), float(p["displacement_y"])) for p in table])
+                v = [math.hypot(float(p["displacement_x"]), float(p["displacement_y"])) for p in table]
             else:
-                values.append([float(p[field]) for p in table])
-        # The lattice spacing from the reference positions, for a marker one cell wide.
-        xs = sorted({round(float(p["Xx"]), 6) for p in snaps[0][1]})
-        dx = min(b - a for a, b in zip(xs, xs[1:])) if len(xs) > 1 else 1.0
-        marker = (0.9 * dx * 560.0 / (window[1] - window[0])) ** 2
-        top = max(max(v) for v in values) or 1.0
-        if field == "equivalent_plastic_shear_strain":
-            top = min(top, 1.0)
-        fig, axes = plt.subplots(len(snaps), 1, figsize=(11, 1.6 * len(snaps) + 0.8), sharex=True)
-        axes = axes if len(snaps) > 1 else [axes]
-        for ax, (t, table), v in zip(axes, snaps, values):
-            x = [float(p["x"]) for p in table]
-            y = [float(p["y"]) for p in table]
-            sc = ax.scatter(x, y, c=v, s=marker, vmin=0, vmax=top, cmap="viridis", marker="s", linewidths=0)
-            ax.set_xlim(*window)
-            ax.set_ylim(-1, 20)
-            ax.set_aspect("equal")
-            ax.set_ylabel(f"t = {t:.3g} s", fontsize=8)
-            ax.tick_params(labelsize=7)
-        axes[-1].set_xlabel("x (m)")
-        fig.colorbar(sc, ax=axes, shrink=0.8, label=label)
-        fig.suptitle(f"{title}: {label}", fontsize=10)
-        out = f"{prefix}_{field}.png"
-        fig.savefig(out, dpi=130)
-        print("wrote", out)
+                v = [float(p[field]) for p in table]
+            panels.append((t, [float(p["x"]) for p in table], [float(p["y"]) for p in table], v))
+        draw_panels(panels, dx, window, label, f"{title}: {label}", f"{prefix}_{field}.png", cap)
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def argument_parser(doc, title):
+    """The options plot_slope.py and plot_slope_3d.py share."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("folder", type=pathlib.Path)
     ap.add_argument("--out")
     ap.add_argument("--window", nargs=2, type=float)
-    ap.add_argument("--title", default="slope")
+    ap.add_argument("--title", default=title)
     ap.add_argument("--field", nargs=2, type=float, default=(100.0, 50.0))
-    args = ap.parse_args()
+    return ap
+
+
+def frame(args):
+    """The output prefix, the collapse times, the field's extent and the plotted x window."""
     prefix = args.out or str(args.folder / "slope")
     crest, front, collapses = summary_values(args.folder)
     field = (crest - args.field[0], front + args.field[1]) if any(args.field) else None
     window = args.window or (crest - max(100, 1.2 * args.field[0]), front + max(50, 1.2 * args.field[1]))
+    return prefix, collapses, field, window
+
+
+def main():
+    args = argument_parser(__doc__, "slope").parse_args()
+    prefix, collapses, field, window = frame(args)
     plot_profiles(args.folder, prefix, window, args.title, field)
     plot_history(args.folder, prefix, args.title, collapses)
     plot_fields(args.folder, prefix, window, args.title)

@@ -14,7 +14,6 @@ fields displacement and equivalent_plastic_shear_strain. Writes PREFIX_profiles.
 PREFIX_history.png, PREFIX_section_FIELD.png and PREFIX_plan_displacement_magnitude.png
 (default PREFIX: RUN_FOLDER/slope).
 """
-import argparse
 import pathlib
 import xml.etree.ElementTree as ET
 
@@ -52,33 +51,14 @@ def plot_section(snaps, prefix, window, title):
     ys = np.unique(np.round(first["X"][:, 1], 6))
     dx = float(np.min(np.diff(ys))) if len(ys) > 1 else 1.0
     middle = ys[len(ys) // 2]
-    for field, label in (("equivalent_plastic_shear_strain", "equivalent plastic shear strain"),
-                         ("displacement_magnitude", "displacement magnitude (m)")):
-        values = []
-        for _, s in snaps:
+    for field, label, cap in plot_slope.FIELDS:
+        panels = []
+        for t, s in snaps:
             keep = np.abs(s["X"][:, 1] - middle) < 0.5 * dx
             v = np.linalg.norm(s["u"], axis=1) if field == "displacement_magnitude" else s[field]
-            values.append((s["x"][keep], v[keep]))
-        top = max(float(np.max(v)) for _, v in values) or 1.0
-        if field == "equivalent_plastic_shear_strain":
-            top = min(top, 1.0)
-        marker = (0.9 * dx * 560.0 / (window[1] - window[0])) ** 2
-        fig, axes = plt.subplots(len(snaps), 1, figsize=(11, 1.6 * len(snaps) + 0.8), sharex=True)
-        axes = np.atleast_1d(axes)
-        for ax, (t, _), (x, v) in zip(axes, snaps, values):
-            sc = ax.scatter(x[:, 0], x[:, 2], c=v, s=marker, vmin=0, vmax=top, cmap="viridis", marker="s",
-                            linewidths=0)
-            ax.set_xlim(*window)
-            ax.set_ylim(-1, 20)
-            ax.set_aspect("equal")
-            ax.set_ylabel(f"t = {t:.3g} s", fontsize=8)
-            ax.tick_params(labelsize=7)
-        axes[-1].set_xlabel("x (m)")
-        fig.colorbar(sc, ax=list(axes), shrink=0.8, label=label)
-        fig.suptitle(f"{title}: {label}, section at y = {middle:.4g} m", fontsize=10)
-        out = f"{prefix}_section_{field}.png"
-        fig.savefig(out, dpi=130)
-        print("wrote", out)
+            panels.append((t, s["x"][keep, 0], s["x"][keep, 2], v[keep]))
+        plot_slope.draw_panels(panels, dx, window, label, f"{title}: {label}, section at y = {middle:.4g} m",
+                               f"{prefix}_section_{field}.png", cap)
 
 
 def plot_plan(snaps, prefix, window, title):
@@ -104,18 +84,10 @@ def plot_plan(snaps, prefix, window, title):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("folder", type=pathlib.Path)
-    ap.add_argument("--out")
-    ap.add_argument("--window", nargs=2, type=float)
-    ap.add_argument("--title", default="3D slope")
-    ap.add_argument("--field", nargs=2, type=float, default=(100.0, 50.0))
+    ap = plot_slope.argument_parser(__doc__, "3D slope")
     ap.add_argument("--snapshots", default="snapshots")
     args = ap.parse_args()
-    prefix = args.out or str(args.folder / "slope")
-    crest, front, collapses = plot_slope.summary_values(args.folder)
-    field = (crest - args.field[0], front + args.field[1]) if any(args.field) else None
-    window = args.window or (crest - max(100, 1.2 * args.field[0]), front + max(50, 1.2 * args.field[1]))
+    prefix, collapses, field, window = plot_slope.frame(args)
     plot_slope.plot_profiles(args.folder, prefix, window, args.title, field)
     plot_slope.plot_history(args.folder, prefix, args.title, collapses, energy_unit="kJ")
     snaps = [(t, read_snapshot(path)) for t, path in snapshots(args.folder, args.snapshots)]

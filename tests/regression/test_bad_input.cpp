@@ -254,7 +254,7 @@ TEST_CASE("a pressure region deeper than its layer thickness is refused") {
   CHECK(error_of(replaced(xml, "normal=\"1 0\"", "normal=\"1 0\" layer_thickness=\"0.3\"")) == "(no error)");
 }
 
-TEST_CASE("extrusions: 3D only, of 2D sections only, with a positive length; 2D shapes in 3D only inside one") {
+TEST_CASE("extrusions: 3D only, of 2D sections only, with a positive length, and 2D shapes in 3D only inside one") {
   const std::string box3 = "<box lower=\"0 0 0\" upper=\"1 1 1\"/>";
   const std::string scene3 = testing::block_scene(3, {{"spacing", "0.25"}});
   const auto in3 = [&](const std::string& shape) { return error_of(replaced(scene3, box3, shape)); };

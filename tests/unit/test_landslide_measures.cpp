@@ -28,6 +28,25 @@ SurfaceProfile triangular_horst() {
   }
   return p;
 }
+
+// A 10 m plateau at height 4 and a 45 deg slope down to x = 14, on a lattice of dx 0.5;
+// in 3D that section extruded 1.5 m along y (z up).
+std::string lattice_slope(int dimension, const std::string& extra = "") {
+  std::string xml = testing::block_scene(dimension, {{"spacing", "0.5"}, {"upper", dimension == 2 ? "1 1" : "1 1 1"}}, extra);
+  const std::string box = dimension == 2 ? "<box lower=\"0 0\" upper=\"1 1\"/>" : "<box lower=\"0 0 0\" upper=\"1 1 1\"/>";
+  const std::string section = "<polygon points=\"0 0  14 0  10 4  0 4\"/>";
+  return xml.replace(xml.find(box), box.size(),
+                     dimension == 2 ? section : "<extrusion from=\"0\" to=\"1.5\">" + section + "</extrusion>");
+}
+
+// The measures of that slope at rest.
+void check_slope_at_rest(const Model& m, const SlopeReference& ref) {
+  CHECK(ref.plateau_height == Approx(4.0));
+  CHECK(ref.crest_x == Approx(10.0).margin(0.5));
+  CHECK(ref.front_x == Approx(14.0).margin(0.5));
+  CHECK(std::isnan(retrogression(m, ref, 0.1)));
+  CHECK(run_out(m, ref) == Approx(0));
+}
 }  // namespace
 
 TEST_CASE("landslide measures: a triangular horst has the apex angle of its flanks") {
@@ -117,9 +136,7 @@ TEST_CASE("landslide measures: the output fills cracks narrower than a horizon b
     testing::Environment env;
     const std::string output = "<outputs><output type=\"landslide\" profiles_at=\"0\" horst_prominence=\"1\"" +
                                width + "/></outputs>\n";
-    std::string xml = testing::block_scene(2, {{"spacing", "0.5"}, {"upper", "1 1"}}, output);
-    xml.replace(xml.find("<box lower=\"0 0\" upper=\"1 1\"/>"), 30, "<polygon points=\"0 0  14 0  10 4  0 4\"/>");
-    Scene scene = env.build(xml);
+    Scene scene = env.build(lattice_slope(2, output));
     Model& m = scene.simulation->model;
     for (Size i = 0; i < m.point_count(); ++i)
       if (m.reference_position[2 * i] > 11 && m.reference_position[2 * i] < 11.5) m.displacement[2 * i + 1] = -2.0;
@@ -140,17 +157,10 @@ TEST_CASE("landslide measures: the output fills cracks narrower than a horizon b
 
 TEST_CASE("landslide measures: crest, front, retrogression and run-out of a lattice slope") {
   testing::Environment env;
-  std::string xml = testing::block_scene(2, {{"spacing", "0.5"}, {"upper", "1 1"}});
-  // A 10 m plateau at height 4, a 45 deg slope down to x = 14.
-  xml.replace(xml.find("<box lower=\"0 0\" upper=\"1 1\"/>"), 30, "<polygon points=\"0 0  14 0  10 4  0 4\"/>");
-  Scene scene = env.build(xml);
+  Scene scene = env.build(lattice_slope(2));
   Model& m = scene.simulation->model;
   const SlopeReference ref = slope_reference(m);
-  CHECK(ref.plateau_height == Approx(4.0));
-  CHECK(ref.crest_x == Approx(10.0).margin(0.5));
-  CHECK(ref.front_x == Approx(14.0).margin(0.5));
-  CHECK(std::isnan(retrogression(m, ref, 0.1)));
-  CHECK(run_out(m, ref) == Approx(0));
+  check_slope_at_rest(m, ref);
   // Move every point with X > 8 by 1 m to the right: the slide reaches 2 m behind the crest.
   for (Size i = 0; i < m.point_count(); ++i)
     if (m.reference_position[2 * i] > 8) m.displacement[2 * i] = 1.0;
@@ -179,16 +189,10 @@ TEST_CASE("landslide measures: a 3D slope, an extruded section, is measured as i
   // the measures must equal the 2D section's. Then one y layer alone moves further back,
   // and the retrogression follows the farthest layer (the envelope over the width).
   testing::Environment env;
-  std::string xml = testing::block_scene(3, {{"spacing", "0.5"}, {"upper", "1 1 1"}});
-  xml.replace(xml.find("<box lower=\"0 0 0\" upper=\"1 1 1\"/>"), 34,
-              "<extrusion from=\"0\" to=\"1.5\"><polygon points=\"0 0  14 0  10 4  0 4\"/></extrusion>");
-  Scene scene = env.build(xml);
+  Scene scene = env.build(lattice_slope(3));
   Model& m = scene.simulation->model;
   const SlopeReference ref = slope_reference(m);
-  CHECK(ref.plateau_height == Approx(4.0));
-  CHECK(ref.crest_x == Approx(10.0).margin(0.5));
-  CHECK(ref.front_x == Approx(14.0).margin(0.5));
-  CHECK(std::isnan(retrogression(m, ref, 0.1)));
+  check_slope_at_rest(m, ref);
   const auto X = [&](Size i) { return m.point_vector(m.reference_position, static_cast<Index>(i)); };
   for (Size i = 0; i < m.point_count(); ++i)
     if (X(i).x() > 8) m.displacement[3 * i] = 1.0;
