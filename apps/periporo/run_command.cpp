@@ -252,6 +252,7 @@ int run_command(const RunOptions& options) {
   auto main_start = start;   // the main run's first step (after any stage)
   unsigned long long main_start_bytes = comm.sent_bytes();
   bool in_stages = !sim.stages.empty() && !restarting;
+  const long first_step = sim.model.step;  // 0, or the checkpoint's step on a restart
   try {
     stopped = sim.run(dir, [&](const Progress& p) {
       if (in_stages && p.stage.empty()) {
@@ -294,13 +295,16 @@ int run_command(const RunOptions& options) {
   const auto now = std::chrono::steady_clock::now();
   const double seconds = std::chrono::duration<double>(now - main_start).count();
   const double staged = std::chrono::duration<double>(main_start - start).count();
-  const double bond_steps = double(global_bond_count(sim.model)) * double(std::max(1L, sim.total_steps()));
-  char line[256];
-  std::snprintf(line, sizeof line, "done       %ld steps in %.3f s (%.1f ns per bond per step)%s\n", sim.total_steps(),
-                seconds, 1e9 * seconds / bond_steps,
-                staged > 0 ? (", after " + std::to_string(staged).substr(0, 6) + " s of stages").c_str() : "");
+  // The steps this invocation took: after a restart, those since the checkpoint.
+  const long steps = std::max(1L, sim.model.step - first_step);
+  const double bond_steps = double(global_bond_count(sim.model)) * double(steps);
+  char line[320];
+  std::snprintf(line, sizeof line, "done       %ld steps in %.3f s (%.1f ns per bond per step)%s%s\n", steps, seconds,
+                1e9 * seconds / bond_steps,
+                staged > 0 ? (", after " + std::to_string(staged).substr(0, 6) + " s of stages").c_str() : "",
+                first_step > 0 ? (", restarted at step " + std::to_string(first_step)).c_str() : "");
   if (comm.distributed()) {  // the halo (and contact) messages of the main run, per step
-    const double bytes = comm.max(double(comm.sent_bytes() - main_start_bytes) / double(std::max(1L, sim.total_steps())));
+    const double bytes = comm.max(double(comm.sent_bytes() - main_start_bytes) / double(steps));
     std::snprintf(line + std::strlen(line), sizeof line - std::strlen(line),
                   "halo       %.1f kB sent per step by the busiest rank (point to point)\n", bytes / 1e3);
   }

@@ -27,6 +27,10 @@ status=$?
 "$exe" run "$scene" --restart "$work/B/checkpoint.h5" --quiet || fail "restart after SIGTERM"
 same_outputs "$work/A" "$work/B"
 echo "SIGTERM at step 37 and restart: outputs bitwise identical to the uninterrupted run"
+# The restart's summary counts (and times per bond) the steps it took, not the run's.
+all=$(sed -nE 's/^done +([0-9]+) steps.*/\1/p' "$work/A/run_info.txt")
+resumed=$(sed -nE 's/^done +([0-9]+) steps.*restarted at step 37$/\1/p' "$work/B/run_info.txt")
+[ -n "$all" ] && [ "$resumed" = $((all - 37)) ] || fail "the restart's summary: '$resumed' steps, expected $all - 37"
 
 PERIPORO_TEST_STOP_AFTER_STEPS=20 "$exe" run "$scene" -o "$work/C" --quiet
 [ $? = 143 ] || fail "first interruption of C"
