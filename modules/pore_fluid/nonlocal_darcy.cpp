@@ -10,6 +10,7 @@
 #include "periporo/base/error.hpp"
 #include "periporo/base/parallel.hpp"
 #include "periporo/base/tensor.hpp"
+#include "periporo/distributed/communicator.hpp"
 #include "periporo/simulation/model.hpp"
 
 namespace periporo::pore_fluid {
@@ -181,13 +182,16 @@ void NonlocalDarcy::inflow_rate(const Model& m, const std::vector<double>& phi, 
 double NonlocalDarcy::stable_time_step(const Model& m, double biot_modulus) const {
   if (mobility_ == 0) return std::numeric_limits<double>::infinity();
   const auto& bonds = m.bonds;
-  double largest = 0;  // max_i a_i
-  for (Size i = 0; i < m.point_count(); ++i) {
+  // max_i a_i over the owned points, then over the ranks: a ghost's family is cut at the
+  // ghost layer's edge, and each point is owned by one rank (the one-rank value).
+  double largest = 0;
+  for (Size i = m.decomposition.owned_begin; i < m.decomposition.owned_end; ++i) {
     double sum = 0;
     for (Size b = bonds.offset[i]; b < bonds.offset[i + 1]; ++b) sum += conductance(m, b);
     for (Size k = mirror_offset_[i]; k < mirror_offset_[i + 1]; ++k) sum += mirror_conductance_[k];
     largest = std::max(largest, biot_modulus * sum / m.volume[i]);
   }
+  largest = Communicator::world().max(largest);
   return largest > 0 ? 1.0 / largest : std::numeric_limits<double>::infinity();
 }
 

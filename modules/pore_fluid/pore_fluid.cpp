@@ -11,6 +11,7 @@
 #include "modules/pore_fluid/permeability.hpp"
 #include "periporo/base/error.hpp"
 #include "periporo/base/parallel.hpp"
+#include "periporo/distributed/communicator.hpp"
 #include "periporo/simulation/model.hpp"
 #include "periporo/simulation/setup_context.hpp"
 
@@ -233,6 +234,9 @@ void PoreFluid::advance(Model& m, double dt) {
         p[i] += biot_modulus_ * (h * (rate_[i] + source[i]) - alpha_ * share * ln_j_change_[i]);
     });
     impose_conditions(m, m.time + static_cast<double>(s + 1) * h);
+    // The next sub-step's flow into an owned point reads its neighbours' p: the ghosts
+    // take their owners' (a ghost's own update lacks the flow from beyond the layer).
+    if (m.decomposition.distributed()) m.exchange_ghosts(p, 1);
   }
 }
 
@@ -277,8 +281,10 @@ void PoreFluid::update_permeability(const Model& m) {
   largest_factor_ = 0;
   for (Size i = 0; i < volume_ratio_.size(); ++i) {
     permeability_factor_[i] = kozeny_carman_factor(kozeny_carman_porosity_, volume_ratio_[i]);
-    largest_factor_ = std::max(largest_factor_, permeability_factor_[i]);
+    if (m.decomposition.owns(i)) largest_factor_ = std::max(largest_factor_, permeability_factor_[i]);
   }
+  // Every rank takes the same number of sub-steps: the largest over all owned points.
+  largest_factor_ = Communicator::world().max(largest_factor_);
 }
 
 double PoreFluid::flow_limit() const {

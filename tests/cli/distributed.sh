@@ -3,7 +3,7 @@
 # A distributed run (docs/parallel.md) must give the files of a one-rank run byte for
 # byte: the tutorial block on 1 (no mpirun), 2, 3 and 4 ranks (oversubscribed), a
 # coarse example 1 on 2, 3 and 4, a coarse example 2 on 2 and 3 (also with bond failure
-# and contact, and in 3D), two blocks colliding through contact and a 3D bar with bond failure on
+# and contact, in 3D, and saturated), Terzaghi's column on 2 and 3, two blocks colliding through contact and a 3D bar with bond failure on
 # 2, 3 and 4. An instability on several ranks stops every rank with exit 1, names the point a one-rank
 # run names, and leaves the last good state; what does not run on several ranks yet is
 # refused with exit 2. A run stopped on some number of ranks writes the one-rank
@@ -159,6 +159,25 @@ PY
 same_as_one_rank slope3d "$slope3d" "points/points_000000.csv points/points_000001.csv energy.csv stages.csv
   landslide.csv surface_profiles.csv landslide_start.csv" "2 3"
 
+# The pore fluid: its pressure is exchanged after every flow sub-step, its flow step and
+# Kozeny-Carman factor are maxima over the owners. Terzaghi's column (point formulation,
+# a drained face) and the saturated slope, coarse (bond-associated, the fluid on bonds,
+# the hydrostatic start), its stage and 2 s after the release.
+same_as_one_rank terzaghi "$src/examples/pore_fluid/terzaghi.xml" \
+  "column/column_000000.csv column/column_000001.csv column/column_000002.csv column/column_000003.csv" "2 3"
+saturated=$work/saturated.xml
+python3 - "$src/examples/sainte_monique/sainte_monique_saturated.xml" "$saturated" <<'PY'
+import re, sys
+s = open(sys.argv[1]).read()
+s = re.sub(r"<outputs>.*</outputs>", """<outputs>
+    <output type="point_table" at="0 2" fields="displacement velocity stress pore_pressure darcy_velocity material_fields"/>
+    <output type="energy_history" every="0.05"/>
+  </outputs>""", s, flags=re.S)
+s = s.replace('dx="0.75"', 'dx="1.5"').replace('end_time="38"', 'end_time="2"')
+open(sys.argv[2], "w").write(s)
+PY
+same_as_one_rank saturated "$saturated" "points/points_000000.csv points/points_000001.csv energy.csv stages.csv" "2 3"
+
 # Two blocks collide through contact, each on its own rank on 2 ranks, their contact
 # faces farther apart than the ghost layer at the start.
 same_as_one_rank impact "$src/tests/cli/scenes/distributed_impact.xml" \
@@ -196,6 +215,7 @@ restarted_elsewhere() {
 restarted_elsewhere slope "$slope" 40 2 3 "$files"
 last=$(grep -Eo 'file="[^"]+"' "$work/slope_stopped2/snapshots.pvd" | tail -n 1 | sed -E 's/file="([^"]+)"/\1/')
 [ -f "$work/slope_stopped2/${last%.pvtu}_p2.vtu" ] || fail "slope: the restarted run on 3 ranks wrote no third piece"
+restarted_elsewhere saturated "$saturated" 40 2 3 "points/points_000001.csv energy.csv"
 restarted_elsewhere bar "$src/tests/cli/scenes/distributed_fracture_3d.xml" 100 2 3 \
   "points/points_000000.csv points/points_000001.csv energy.csv"
 restarted_elsewhere fragments "$src/tests/cli/scenes/distributed_fragments.xml" 150 3 2 \
@@ -215,8 +235,11 @@ grep -q "last good state" <<<"$three" || fail "no last good state reported"
 last=$(grep -Eo 'file="[^"]+"' "$work/u3/snapshots.pvd" | tail -n 1 | sed -E 's/file="([^"]+)"/\1/')
 [ -f "$work/u3/$last" ] || fail "the last good state's .pvtu is missing"
 
-# Not yet distributed: refused by name, nothing written.
-out=$(ranks 2 "$exe" run "$src/examples/pore_fluid/terzaghi.xml" -o "$work/sm" 2>&1)  # its pore fluid
+# Not yet distributed: refused by name, nothing written (consistent weights: a solve
+# over the whole body).
+sed 's#<stabilization coefficient="[^"]*"/>#<correspondence type="bond_associated" weights="consistent"/>#' "$scene" > "$work/consistent.xml"
+grep -q 'weights="consistent"' "$work/consistent.xml" || fail "the consistent-weights scene was not made"
+out=$(ranks 2 "$exe" run "$work/consistent.xml" -o "$work/sm" 2>&1)
 [ $? = 2 ] || fail "an unsupported scene on two ranks: not exit 2"
 grep -q "does not run on several ranks yet" <<<"$out" || fail "no refusal message: $out"
 [ ! -e "$work/sm" ] || fail "a refused scene wrote its folder"

@@ -349,7 +349,11 @@ class SceneReader : private ElementReader {
       throw InputError(where(n), what + " does not run on several ranks yet (docs/parallel.md lists what "
                                         "does): run this scene on one rank");
     };
-    if (const auto n = root.child("fields")) refuse(n, "<fields>");
+    // The pore fluid exchanges its pressure every sub-step (modules/pore_fluid); a
+    // plugin's field might need more.
+    for (const auto& n : root.child("fields").children("field"))
+      if (std::string(n.attribute("type").value()) != "pore_fluid")
+        refuse(n, "field type '" + std::string(n.attribute("type").value()) + "'");
     // A diagnostic of its own points' states runs as it is; a plugin's might not.
     for (const auto& n : root.child("diagnostics").children("diagnostic"))
       if (std::string(n.attribute("type").value()) != "second_order_work")
@@ -359,7 +363,8 @@ class SceneReader : private ElementReader {
         refuse(n, "weights=\"consistent\" (a solve over the whole body)");
     const std::set<std::string> boundaries = {"body_force", "prescribed_displacement", "prescribed_velocity",
                                               "frictional_plane", "traction", "pressure", "short_range_contact", "rigid_platen",
-                                              "prescribed_displacement_field"};
+                                              "prescribed_displacement_field", "pore_pressure", "fluid_flux",
+                                              "drained_face", "impervious_face"};
     for (const auto& n : root.child("boundary_conditions").children("boundary"))
       if (!boundaries.count(n.attribute("type").value()))
         refuse(n, "boundary type '" + std::string(n.attribute("type").value()) + "'");
