@@ -165,6 +165,12 @@ same_as_one_rank slope3d "$slope3d" "points/points_000000.csv points/points_0000
 # the hydrostatic start), its stage and 2 s after the release.
 same_as_one_rank terzaghi "$src/examples/pore_fluid/terzaghi.xml" \
   "column/column_000000.csv column/column_000001.csv column/column_000002.csv column/column_000003.csv" "2 3"
+# The same column with a Kozeny-Carman permeability (conductances follow the volume
+# change; the sub-steps follow the largest factor over all owners).
+sed 's#biot_coefficient="1"/>#biot_coefficient="1" permeability_law="kozeny_carman" porosity="0.3"/>#' \
+  "$src/examples/pore_fluid/terzaghi.xml" > "$work/terzaghi_kc.xml"
+grep -q kozeny_carman "$work/terzaghi_kc.xml" || fail "the Kozeny-Carman column was not made"
+same_as_one_rank terzaghi_kc "$work/terzaghi_kc.xml" "column/column_000001.csv column/column_000003.csv" "2 3"
 saturated=$work/saturated.xml
 python3 - "$src/examples/sainte_monique/sainte_monique_saturated.xml" "$saturated" <<'PY'
 import re, sys
