@@ -135,8 +135,15 @@ class PorePressure final : public BoundaryCondition {
       if (it != cell.end())
         for (Size d = 0; d < D; ++d) gap += std::pow(m.reference_position[D * it->second + d] - image[d], 2);
       if (distance <= 0 || it == cell.end() || std::sqrt(gap) > 1e-6 * m.spacing || in_region[it->second]) {
+        // A ghost's image may lie beyond this rank's ghost layer; its owner checks it,
+        // and its pressure comes from the owner after every sub-step.
+        if (!m.decomposition.owns(static_cast<Size>(i))) {
+          mirror_.push_back(i);
+          continue;
+        }
         std::ostringstream why;
-        why << "point " << i << " of region '" << parameters_.string("region") << "' at distance " << distance
+        why << "point " << m.global_id(static_cast<Size>(i)) << " of region '" << parameters_.string("region")
+            << "' at distance " << distance
             << " m outside the face has no lattice point of the body at its mirror image (the face must lie outside "
                "the body's points, midway between two rows of points, and the region must be at most as thick as "
                "the body behind the face)";

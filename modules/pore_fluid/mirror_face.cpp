@@ -66,7 +66,8 @@ void MirrorFace::bind(const SetupContext& context) {
     const double distance = signed_distance(m.reference_position.data() + D * static_cast<Size>(i));
     if (!(distance < 0)) {
       std::ostringstream why;
-      why << "point " << i << " of region '" << parameters_.string("region") << "' lies " << distance
+      why << "point " << context.model().global_id(static_cast<Size>(i)) << " of region '" << parameters_.string("region")
+          << "' lies " << distance
           << " m outside the face (on the side of face_normal): the face must lie outside the region's points, "
              "half a spacing beyond the outermost ones";
       parameters_.fail("face_point", why.str());

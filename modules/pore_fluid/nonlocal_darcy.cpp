@@ -110,7 +110,7 @@ void NonlocalDarcy::add_mirror_bonds(const Model& m, const std::vector<const Mir
       const double di = face.signed_distance(X);
       // Checked at set-up; a re-referenced body may have moved through the fixed plane.
       if (!(di < 0))
-        throw RunError(face.where() + ": point " + std::to_string(i) + " is no longer inside the face (after "
+        throw RunError(face.where() + ": point " + std::to_string(m.global_id(static_cast<Size>(i))) + " is no longer inside the face (after "
                        "re-referencing its reference position lies on the face's outer side)");
       // |X_i - X_j'| >= |d_i| + |d_j| and >= |X_i - X_j| for i and j on the same side: the
       // images near i are those of i itself and of its neighbours, and none beyond the cutoff.

@@ -164,6 +164,7 @@ void PoreFluid::prepare(Model& m) {
     }
   }
   impose_conditions(m, m.time);
+  if (m.decomposition.distributed()) m.exchange_ghosts(p, 1);  // (a ghost's condition may lack its image)
 }
 
 const std::vector<double>& PoreFluid::driving_head(const Model& m) const {

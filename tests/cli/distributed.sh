@@ -171,6 +171,22 @@ sed 's#biot_coefficient="1"/>#biot_coefficient="1" permeability_law="kozeny_carm
   "$src/examples/pore_fluid/terzaghi.xml" > "$work/terzaghi_kc.xml"
 grep -q kozeny_carman "$work/terzaghi_kc.xml" || fail "the Kozeny-Carman column was not made"
 same_as_one_rank terzaghi_kc "$work/terzaghi_kc.xml" "column/column_000001.csv column/column_000003.csv" "2 3"
+# A drained face that the jittered lattice breaks (no point at a mirror image): refused
+# at the set-up on 3 ranks as on one, at the same element and point (its global id),
+# reported once. The ranks' bind checks agree element by element.
+sed 's#<discretization spacing="${dx}"#<discretization jitter="0.2" spacing="${dx}"#' \
+  "$src/examples/pore_fluid/terzaghi.xml" > "$work/terzaghi_jitter.xml"
+grep -q jitter "$work/terzaghi_jitter.xml" || fail "the jittered column was not made"
+one=$("$exe" run "$work/terzaghi_jitter.xml" -o "$work/tj1" 2>&1)
+[ $? = 2 ] || fail "the jittered column on one rank: not exit 2"
+three=$(ranks 3 "$exe" run "$work/terzaghi_jitter.xml" -o "$work/tj3" --threads 1 2>&1)
+[ $? = 2 ] || fail "the jittered column on three ranks: not exit 2: $three"
+refusal() { grep -Eo "[^ /]+\.xml:[0-9]+: <boundary>: attribute 'face_point': point [0-9]+" <<<"$1"; }
+[ -n "$(refusal "$one")" ] && [ "$(refusal "$one")" = "$(refusal "$three")" ] ||
+  fail "the jittered column: three ranks say '$(refusal "$three")', one rank '$(refusal "$one")'"
+[ "$(grep -c "face_point" <<<"$three")" = 1 ] || fail "the jittered column's refusal is not reported once: $three"
+[ ! -e "$work/tj3" ] || fail "the refused jittered column wrote its folder"
+echo "a set-up refusal on 3 ranks: the one-rank element and point, reported once"
 saturated=$work/saturated.xml
 python3 - "$src/examples/sainte_monique/sainte_monique_saturated.xml" "$saturated" <<'PY'
 import re, sys

@@ -57,7 +57,7 @@ std::vector<double> compute(Model& m, std::vector<Size>* singular) {
   if (first_bad.load() < n) {
     const Size i = first_bad.load();
     std::ostringstream msg;
-    msg << "point " << i << " at (";
+    msg << "point " << m.global_id(i) << " at (";
     for (int d = 0; d < D; ++d) msg << (d ? ", " : "") << m.reference_position[D * i + d];
     msg << ") has a singular shape tensor (" << (m.bonds.offset[i + 1] - m.bonds.offset[i])
         << " bonds): it needs bonds in " << D

@@ -503,7 +503,9 @@ class SceneReader : private ElementReader {
       if (std::find(types.begin(), types.end(), type) != types.end())
         throw InputError(where(n), "a second field of type '" + type + "': each coupled field appears once");
       types.push_back(type);
-      field->bind(context, m);
+      // A bind checks the points this rank holds: on several ranks they agree (each
+      // stops at the same element, with the lowest failing rank's message).
+      agree_on_input_error([&] { field->bind(context, m); });
       m.fields.push_back(std::move(field));
     }
   }
@@ -515,7 +517,7 @@ class SceneReader : private ElementReader {
     const SetupContext context(m, regions_);
     for (const auto& n : section.children("boundary")) {
       auto bc = create(registry_.boundary, n, nullptr, {"name"});
-      bc->bind(context);
+      agree_on_input_error([&] { bc->bind(context); });  // (as for the fields)
       m.boundaries.push_back(std::move(bc));
       m.boundary_names.push_back(n.attribute("name").value());
       boundary_nodes_.push_back(n);
@@ -869,7 +871,7 @@ class SceneReader : private ElementReader {
     }
     create_requested_diagnostics(sim);
     const SetupContext context(sim.model, regions_);
-    for (auto& o : sim.outputs) o.output->bind(context);
+    for (auto& o : sim.outputs) agree_on_input_error([&] { o.output->bind(context); });  // (as for the fields)
   }
 
   // A schedule finer than the time step would write at every step (and, far finer, loop).
