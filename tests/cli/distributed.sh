@@ -171,6 +171,25 @@ sed 's#biot_coefficient="1"/>#biot_coefficient="1" permeability_law="kozeny_carm
   "$src/examples/pore_fluid/terzaghi.xml" > "$work/terzaghi_kc.xml"
 grep -q kozeny_carman "$work/terzaghi_kc.xml" || fail "the Kozeny-Carman column was not made"
 same_as_one_rank terzaghi_kc "$work/terzaghi_kc.xml" "column/column_000001.csv column/column_000003.csv" "2 3"
+# The tutorial block saturated, on a jittered lattice (each point's flow factor differs,
+# so each rank's largest differs from the whole body's), 17 flow sub-steps per step,
+# the pore pressure held at zero in the top platen: every rank must take the whole
+# body's flow step (with a rank's own, the ranks took 15 and 17 sub-steps and hung).
+python3 - "$scene" "$work/fluid_block.xml" <<'PY'
+import sys
+s = open(sys.argv[1]).read()
+s = s.replace('<plugin name="elastic"/>', '<plugin name="elastic"/><plugin name="pore_fluid"/>')
+s = s.replace('partial_volume="linear"/>', 'partial_volume="linear" jitter="0.2"/>')
+s = s.replace('  <boundary_conditions>', '''  <fields>
+    <field type="pore_fluid" permeability="5e-9" fluid_viscosity="1e-3" biot_modulus="1e7" biot_coefficient="1"/>
+  </fields>
+  <boundary_conditions>
+    <boundary type="pore_pressure" region="top_platen" pressure="0"/>''')
+s = s.replace('fields="displacement velocity stress"/>', 'fields="displacement velocity stress pore_pressure"/>')
+open(sys.argv[2], "w").write(s)
+PY
+grep -q 'jitter="0.2"' "$work/fluid_block.xml" && grep -q pore_pressure "$work/fluid_block.xml" || fail "the saturated block was not made"
+same_as_one_rank fluid_block "$work/fluid_block.xml" "points/points_000000.csv points/points_000001.csv" "2 3"
 # A drained face that the jittered lattice breaks (no point at a mirror image): refused
 # at the set-up on 3 ranks as on one, at the same element and point (its global id),
 # reported once. The ranks' bind checks agree element by element.
