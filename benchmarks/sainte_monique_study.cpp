@@ -39,6 +39,11 @@ struct Configuration {
   // > 0: softening per unit plastic slip, the residual reached after this slip (m) across
   // a band one horizon wide (slip_softening_modulus = (c_r - c0) / slip, band_width = delta)
   double slip_to_residual = 0;
+  // > 0: the clay's undrained strength varies in space (docs/theory.md 6.5), a lognormal
+  // random field of this coefficient of variation, with the scales of fluctuation below.
+  double strength_cov = 0;
+  double theta_horizontal = 50, theta_vertical = 2.5;  // m
+  int seed = 1;
 };
 
 const std::vector<Configuration>& configurations() {
@@ -117,6 +122,61 @@ const std::vector<Configuration>& configurations() {
        {"parameters.mu_residual=0.04", "parameters.weakening_slip=0.3"}, 0, 3.0},
       {"weakening0.3_slip10", "weakening0.3 and the clay softening to c_r over 10 m of slip",
        {"parameters.mu_residual=0.04", "parameters.weakening_slip=0.3"}, 0, 10.0},
+      // The clay's spatial variability (issue 15, fourth round): the shipped scene with a
+      // lognormal s_u of COV 0.2 and scales of fluctuation 50 m horizontally and 2.5 m
+      // vertically (inherent variability of clays, Phoon and Kulhawy 1999), realisations
+      // by seed; with the paper's h and with the clay softening over 3 m of slip.
+      {"variable", "shipped (weakening base) with the clay's s_u varying: COV 0.2, theta 50 m x 2.5 m, seed 1",
+       {}, 0, 0, 0.2},
+      {"variable_seed2", "variable, seed 2", {}, 0, 0, 0.2, 50, 2.5, 2},
+      {"variable_seed3", "variable, seed 3", {}, 0, 0, 0.2, 50, 2.5, 3},
+      {"variable_dx1.5", "variable at dx = 1.5 m", {"parameters.dx=1.5"}, 0, 0, 0.2},
+      {"variable_dx0.5", "variable at dx = 0.5 m", {"parameters.dx=0.5"}, 0, 0, 0.2},
+      {"variable_slip3", "variable and the clay softening to c_r over 3 m of slip", {}, 0, 3.0, 0.2},
+      {"variable_slip3_dx1.5", "variable_slip3 at dx = 1.5 m", {"parameters.dx=1.5"}, 0, 3.0, 0.2},
+      {"variable_slip3_seed2", "variable_slip3, seed 2", {}, 0, 3.0, 0.2, 50, 2.5, 2},
+      {"variable_cov0.3_dx1.5", "variable with COV 0.3, at dx = 1.5 m", {"parameters.dx=1.5"}, 0, 0, 0.3},
+      {"weakening0.3_dx1.5", "weakening0.3 at dx = 1.5 m (the coarse baseline of the variable runs)",
+       {"parameters.mu_residual=0.04", "parameters.weakening_slip=0.3", "parameters.dx=1.5"}},
+      {"variable_slip1_dx1.5", "variable, the clay softening to c_r over 1 m of slip, at dx = 1.5 m",
+       {"parameters.dx=1.5"}, 0, 1.0, 0.2},
+      // Diagnostics of what keeps the layer from localising, not candidates for the scene:
+      // a compressible clay (nu = 0.3: is it the near-incompressibility, nu = 0.495?) and
+      // the point formulation (is it the bond-associated one?).
+      {"variable_slip3_nu0.3_dx1.5", "variable_slip3 with nu = 0.3, at dx = 1.5 m",
+       {"parameters.dx=1.5", "materials/material[clay].poisson_ratio=0.3"}, 0, 3.0, 0.2},
+      {"variable_slip3_point_dx1.5", "variable_slip3 on the point formulation, at dx = 1.5 m",
+       {"parameters.dx=1.5", "parameters.safety=0.8"}, 0, 3.0, 0.2},
+      {"variable_slip3_fbar_dx1.5", "variable_slip3 with the volume from the points (volume=\"points\"), at dx = 1.5 m",
+       {"parameters.dx=1.5", "correspondence.volume=points"}, 0, 3.0, 0.2},
+      {"slip3_nu0.3_dx1.5", "weakening0.3, the clay softening over 3 m of slip, nu = 0.3, uniform, at dx = 1.5 m",
+       {"parameters.mu_residual=0.04", "parameters.weakening_slip=0.3", "parameters.dx=1.5",
+        "materials/material[clay].poisson_ratio=0.3"}, 0, 3.0},
+      {"variable_nu0.3_dx1.5", "variable with nu = 0.3, at dx = 1.5 m",
+       {"parameters.dx=1.5", "materials/material[clay].poisson_ratio=0.3"}, 0, 0, 0.2},
+      // The selective bond-associated variant (volume from the points, docs/theory.md 3.3),
+      // which removes the bond correction's volumetric locking of isochoric (Tresca) flow.
+      {"fbar", "shipped with the volume from the points (correspondence volume=\"points\")",
+       {"correspondence.volume=points"}},
+      {"fbar_variable", "fbar and the variable clay (COV 0.2, theta 50 m x 2.5 m, seed 1)",
+       {"correspondence.volume=points"}, 0, 0, 0.2},
+      {"fbar_variable_slip3", "fbar, the variable clay, softening to c_r over 3 m of slip",
+       {"correspondence.volume=points"}, 0, 3.0, 0.2},
+      {"fbar_variable_slip10", "fbar, the variable clay, softening to c_r over 10 m of slip",
+       {"correspondence.volume=points"}, 0, 10.0, 0.2},
+      {"fbar_slip3", "fbar, the uniform clay softening to c_r over 3 m of slip", {"correspondence.volume=points"}, 0, 3.0},
+      {"fbar_dx1.5", "fbar at dx = 1.5 m", {"correspondence.volume=points", "parameters.dx=1.5"}},
+      {"fbar_variable_dx1.5", "fbar_variable at dx = 1.5 m", {"correspondence.volume=points", "parameters.dx=1.5"},
+       0, 0, 0.2},
+      {"fbar_slip3_dx1.5", "fbar_slip3 at dx = 1.5 m", {"correspondence.volume=points", "parameters.dx=1.5"}, 0, 3.0},
+      {"fbar_variable_slip10_dx1.5", "fbar_variable_slip10 at dx = 1.5 m",
+       {"correspondence.volume=points", "parameters.dx=1.5"}, 0, 10.0, 0.2},
+      {"fbar_variable_slip3_seed2_dx1.5", "fbar_variable_slip3, seed 2, at dx = 1.5 m",
+       {"correspondence.volume=points", "parameters.dx=1.5"}, 0, 3.0, 0.2, 50, 2.5, 2},
+      {"fbar_variable_slip3_seed3_dx1.5", "fbar_variable_slip3, seed 3, at dx = 1.5 m",
+       {"correspondence.volume=points", "parameters.dx=1.5"}, 0, 3.0, 0.2, 50, 2.5, 3},
+      {"variable_theta10_dx1.5", "variable with theta 10 m x 2.5 m, at dx = 1.5 m", {"parameters.dx=1.5"}, 0, 0, 0.2,
+       10, 2.5},
   };
   return list;
 }
@@ -149,6 +209,13 @@ std::string scene_text(const Configuration& c) {
     xml.insert(stab, "  <bond_failure critical_stretch=\"" + std::to_string(c.critical_stretch) + "\"/>\n");
     const auto end = xml.find("  </boundary_conditions>");
     xml.insert(end, "    <boundary type=\"short_range_contact\" region=\"all\"/>\n");
+  }
+  if (c.strength_cov > 0) {
+    std::ostringstream variability;
+    variability << "  <strength_variability type=\"random\" coefficient_of_variation=\"" << c.strength_cov
+                << "\" scale_of_fluctuation=\"" << c.theta_horizontal << " " << c.theta_vertical << "\" seed=\""
+                << c.seed << "\"/>\n\n";
+    xml.insert(xml.find("  <stages>"), variability.str());
   }
   if (c.slip_to_residual > 0) {
     const std::string per_strain = "softening_modulus=\"${h}\"";

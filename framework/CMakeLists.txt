@@ -15,6 +15,7 @@ add_library(periporo_core SHARED
   periporo/constitutive/localization.cpp
   periporo/geometry/shape.cpp
   periporo/geometry/lattice.cpp
+  periporo/geometry/random_field.cpp
   periporo/discretization/bond_families.cpp
   periporo/discretization/bond_integration.cpp
   periporo/discretization/pair_sub_families.cpp
@@ -31,6 +32,8 @@ add_library(periporo_core SHARED
   periporo/mechanics/stable_time_step.cpp
   periporo/simulation/constraint_layer.cpp
   periporo/simulation/initial_stress.cpp
+  periporo/simulation/integration_points.cpp
+  periporo/simulation/strength_variability.cpp
   periporo/simulation/model.cpp
   periporo/simulation/re_reference.cpp
   periporo/simulation/setup_context.cpp

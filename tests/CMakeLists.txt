@@ -52,7 +52,8 @@ periporo_test_suite(unit
   unit/test_expression.cpp
   unit/test_landslide_measures.cpp
   unit/test_global_layout.cpp
-  unit/test_decomposition.cpp)
+  unit/test_decomposition.cpp
+  unit/test_random_field.cpp)
 periporo_test_suite(verification
   verification/test_affine_patch.cpp
   verification/test_pore_fluid.cpp
@@ -78,6 +79,7 @@ periporo_test_suite(verification
   verification/test_re_reference.cpp
   verification/test_bond_failure.cpp
   verification/test_stages_events.cpp
+  verification/test_strength_variability.cpp
   verification/test_contact.cpp
   verification/test_split_stabilization.cpp
   verification/test_localization.cpp)

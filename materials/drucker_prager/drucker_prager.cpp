@@ -14,10 +14,16 @@ namespace {
 Mat3 load_be(const double* s) { return load_symmetric(s + be_xx); }
 void store_be(const Mat3& b, double* s) { store_symmetric(b, s + be_xx); }
 
-PERIPORO_MULTIVERSION void update_batch(const StressUpdate& batch, const Parameters& p) {
+// The material's parameters at one integration point: scaled where its strength varies.
+Parameters local_parameters(const Parameters& p, const double* s) {
+  return s[strength] == 1.0 ? p : p.with_strength_factor(s[strength]);
+}
+
+PERIPORO_MULTIVERSION void update_batch(const StressUpdate& batch, const Parameters& material) {
   for (Size k = 0; k < batch.count; ++k) {
     const Index i = batch.points[k];
     double* s = batch.state + k * batch.state_stride;
+    const Parameters p = local_parameters(material, s);
     const Mat3& F = batch.F_new[i];
     const Mat3 f = F * batch.F_old[i].inverse();  // relative deformation gradient
     Mat3 trial = f * load_be(s) * f.transpose();
@@ -65,7 +71,8 @@ std::vector<StateVariable> DruckerPrager::state_layout() const {
           {"softening_variable", 1, "zeta, accumulated plastic multiplier"},
           {"plastic_volumetric_strain", 1, "ln J^p accumulated, positive = dilation"},
           {"yielded", 1, "1 if the last step was plastic"},
-          {"initial_elastic_left_cauchy_green", 6, "b^e_0 of the initial stress (identity if none)"}};
+          {"initial_elastic_left_cauchy_green", 6, "b^e_0 of the initial stress (identity if none)"},
+          {"strength_factor", 1, "factor on the cohesion law of a spatially variable soil (1 if none)"}};
 }
 
 void DruckerPrager::initialize_state(double* state, Size count) const {
@@ -73,6 +80,7 @@ void DruckerPrager::initialize_state(double* state, Size count) const {
     double* s = state + k * state_slots;
     s[be_xx] = s[be_yy] = s[be_zz] = 1.0;
     s[be0_xx] = s[be0_yy] = s[be0_zz] = 1.0;
+    s[strength] = 1.0;
   }
 }
 
@@ -80,7 +88,7 @@ void DruckerPrager::initialize_state(double* state, Size count) const {
 // 6.4); the stress must lie inside the initial cone.
 std::string DruckerPrager::set_initial_stress(double* s, const Mat3& kirchhoff) const {
   const hencky::ElasticStrain elastic = hencky::strain_of_stress(kirchhoff, parameters_.elastic);
-  if (return_map(elastic.log_strain, s[zeta], parameters_).kind != Return::elastic) {
+  if (return_map(elastic.log_strain, s[zeta], local_parameters(parameters_, s)).kind != Return::elastic) {
     const Vec3& tau = elastic.principal_stress;
     return "the initial stress (principal " + std::to_string(tau[0]) + ", " + std::to_string(tau[1]) +
            ", " + std::to_string(tau[2]) + " Pa) lies outside the yield surface";
@@ -88,6 +96,13 @@ std::string DruckerPrager::set_initial_stress(double* s, const Mat3& kirchhoff) 
   const Mat3 be = elastic.left_cauchy_green();
   store_be(be, s);
   store_symmetric(be, s + be0_xx);
+  return {};
+}
+
+// The stress in the state is kept: set after an initial stress, a weak integration point
+// may start outside its yield surface, and then yields in its first update.
+std::string DruckerPrager::set_strength_factor(double* s, double factor) const {
+  s[strength] = factor;
   return {};
 }
 
@@ -123,8 +138,9 @@ std::vector<StateVariable> DruckerPrager::output_fields() const {
   return {{"equivalent_plastic_shear_strain", 1, "sqrt(2/3) |dev E^p|, E^p = ln(C^p)/2"},
           {"plastic_volumetric_strain", 1, "ln J^p, positive = dilation"},
           {"softening_variable", 1, "zeta (accumulated plastic multiplier)"},
-          {"cohesion", 1, "current cohesion c(zeta), Pa"},
-          {"yielded", 1, "1 if the last step was plastic, else 0"}};
+          {"cohesion", 1, "current cohesion c(zeta) (with the strength factor), Pa"},
+          {"yielded", 1, "1 if the last step was plastic, else 0"},
+          {"strength_factor", 1, "factor on the cohesion law (spatial variability; 1 if none)"}};
 }
 
 void DruckerPrager::evaluate_output(const StressUpdate& batch, std::size_t field, double* values) const {
@@ -136,8 +152,9 @@ void DruckerPrager::evaluate_output(const StressUpdate& batch, std::size_t field
         break;
       case 1: values[k] = s[volumetric]; break;
       case 2: values[k] = s[zeta]; break;
-      case 3: values[k] = parameters_.cohesion(s[zeta]); break;
-      default: values[k] = s[yielded]; break;
+      case 3: values[k] = s[strength] * parameters_.cohesion(s[zeta]); break;
+      case 4: values[k] = s[yielded]; break;
+      default: values[k] = s[strength]; break;
     }
   }
 }

@@ -10,12 +10,13 @@
 namespace periporo::drucker_prager {
 
 // Per-point state: b^e (6 components xx yy zz xy yz xz), zeta, plastic volumetric
-// strain ln J^p, yielded flag of the last step, and the initial b^e_0 (identity unless
-// an initial stress was set): plastic strains are reported relative to it
-// (docs/theory.md 4.5).
+// strain ln J^p, yielded flag of the last step, the initial b^e_0 (identity unless an
+// initial stress was set: plastic strains are reported relative to it, docs/theory.md
+// 4.5), and the factor on the strength of a spatially variable soil (1 unless set,
+// docs/theory.md 6.5).
 enum StateSlot : Size {
   be_xx, be_yy, be_zz, be_xy, be_yz, be_xz, zeta, volumetric, yielded,
-  be0_xx, be0_yy, be0_zz, be0_xy, be0_yz, be0_xz, state_slots
+  be0_xx, be0_yy, be0_zz, be0_xy, be0_yz, be0_xz, strength, state_slots
 };
 
 class DruckerPrager final : public ConstitutiveModel {
@@ -28,6 +29,7 @@ class DruckerPrager final : public ConstitutiveModel {
   std::vector<StateVariable> state_layout() const override;
   void initialize_state(double* state, Size count) const override;
   std::string set_initial_stress(double* state, const Mat3& kirchhoff) const override;
+  std::string set_strength_factor(double* state, double factor) const override;
   void re_reference_state(double* state, Size count) const override;
   void update_stress(const StressUpdate& batch) const override;
   bool stored_energy(const StressUpdate& batch, double* energy) const override;

@@ -13,6 +13,14 @@ double Parameters::residual_zeta() const {
   return h < 0 ? (cr - c0) / h : std::numeric_limits<double>::infinity();
 }
 
+Parameters Parameters::with_strength_factor(double factor) const {
+  Parameters scaled = *this;
+  scaled.c0 *= factor;
+  scaled.cr *= factor;
+  scaled.h *= factor;
+  return scaled;
+}
+
 ConeCoefficients match_mohr_coulomb(const std::string& matching, double phi, double psi) {
   const double sp = std::sin(phi), cp = std::cos(phi), ss = std::sin(psi);
   if (matching == "outer_cone") return {6 * sp / (3 - sp), 6 * cp / (3 - sp), 6 * ss / (3 - ss)};

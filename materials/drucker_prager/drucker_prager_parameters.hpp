@@ -25,6 +25,10 @@ struct Parameters {
   }
   // zeta at which the residual cohesion is reached (infinite without softening).
   double residual_zeta() const;
+  // The same law with the cohesion scaled by `factor` at every zeta: c0, c_r and h
+  // scaled, so the residual is reached at the same zeta (a spatially variable soil,
+  // docs/theory.md 6.5).
+  Parameters with_strength_factor(double factor) const;
 };
 
 // a1, a2, a3 of a Mohr-Coulomb matching (angles in radians).

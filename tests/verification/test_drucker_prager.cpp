@@ -279,3 +279,45 @@ TEST_CASE("softening per unit plastic slip: the shear stress against the slip is
     CHECK(slip_at_residual == Approx(0.25).margin(2 * w * 0.4 / 2000));
   }
 }
+
+TEST_CASE("a strength factor scales the whole cohesion law and leaves the elasticity alone") {
+  // Tresca in pure shear, log strains (e, -e, 0) as above, with softening per unit zeta.
+  // On the cone tau = f c(zeta) with the plastic log strain e^p = (sqrt 3 / 2) zeta and
+  // tau = 2 G (e - e^p): tau = f (c0 + 2 h e / sqrt 3) / (1 + f h / (sqrt 3 G)), down to f c_r.
+  // Elastic while 2 G e < f c0. A factor that left h unscaled would change the denominator,
+  // one that scaled G the elastic branch.
+  const double G = 3.4e5, c0 = 35e3, cr = 10e3, h = -1e5;
+  for (const double f : {1.0, 0.6, 1.3}) {
+    auto model = dp({{"bulk_modulus", "1e7"}, {"shear_modulus", std::to_string(G)}, {"cohesion", "35e3"},
+                     {"residual_cohesion", "10e3"}, {"softening_modulus", "-1e5"}, {"a1", "0"},
+                     {"a2", "1.7320508075688772"}, {"a3", "0"}});
+    MaterialPoint mp(*model);
+    REQUIRE(model->set_strength_factor(mp.state().data(), f).empty());
+    double worst = 0;
+    int elastic = 0, softening = 0, residual = 0;
+    for (int n = 1; n <= 2000; ++n) {
+      const double e = 0.5 * n / 2000;
+      mp.mixed_step({false, false, false}, Vec3(e, -e, 0));
+      const Mat3 t = mp.kirchhoff_stress();
+      const double tau = 0.5 * (t(0, 0) - t(1, 1));
+      const double on_cone = f * (c0 + 2 * h * e / std::sqrt(3.0)) / (1 + f * h / (std::sqrt(3.0) * G));
+      double expected = 0;
+      if (2 * G * e <= f * c0) expected = 2 * G * e, ++elastic;
+      else if (on_cone > f * cr) expected = on_cone, ++softening;
+      else expected = f * cr, ++residual;
+      worst = std::max(worst, std::abs(tau - expected) / c0);
+    }
+    INFO("factor " << f << ": elastic " << elastic << ", softening " << softening << ", residual " << residual);
+    CHECK(worst < 1e-8);
+    CHECK(elastic > 10);
+    CHECK(softening > 100);
+    CHECK(residual > 100);
+    // The reported cohesion carries the factor; the factor itself is an output.
+    const auto names = model->output_fields();
+    const auto out = mp.outputs();
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      if (names[k].name == "cohesion") CHECK(out[k] == Approx(f * cr).epsilon(1e-12));
+      if (names[k].name == "strength_factor") CHECK(out[k] == f);
+    }
+  }
+}

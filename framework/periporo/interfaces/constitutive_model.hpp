@@ -55,6 +55,13 @@ class ConstitutiveModel {
     return "this material does not support an initial stress";
   }
 
+  // Spatial variability of the strength (docs/theory.md 6.5): scales the strength of one
+  // integration point by `factor` > 0, its whole hardening or softening law with it (the
+  // elastic moduli stay). Returns an empty string, or why it cannot.
+  virtual std::string set_strength_factor(double* /*state*/, double /*factor*/) const {
+    return "this material has no strength to scale";
+  }
+
   // The current configuration becomes the reference (F = 1 from now on): the state must
   // keep its stress, and may move its reference for reported quantities (plastic
   // strains). `count` consecutive states of the model's state size.

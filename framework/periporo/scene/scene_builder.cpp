@@ -27,7 +27,9 @@
 #include "periporo/scene/xml_document.hpp"
 #include "periporo/base/expression.hpp"
 #include "periporo/simulation/constraint_layer.hpp"
+#include "periporo/geometry/random_field.hpp"
 #include "periporo/simulation/initial_stress.hpp"
+#include "periporo/simulation/strength_variability.hpp"
 #include "periporo/simulation/setup_context.hpp"
 
 namespace periporo {
@@ -68,6 +70,7 @@ class SceneReader : private ElementReader {
     read_correspondence(m);
     m.prepare();
     read_initial_stress(m);
+    read_strength_variability(m);
     read_initial_velocity(*sim);
     read_integrator(*sim);
     read_stages(*sim);
@@ -98,7 +101,7 @@ class SceneReader : private ElementReader {
     const std::vector<std::string> sections = {
         "plugins", "discretization", "influence", "neighbor_search", "correspondence", "stabilization",
         "materials", "bodies", "regions", "integrator", "boundary_conditions", "outputs", "checkpoint",
-        "initial_stress", "bond_failure", "parameters", "stages", "events", "diagnostics", "fields"};
+        "initial_stress", "strength_variability", "bond_failure", "parameters", "stages", "events", "diagnostics", "fields"};
     std::vector<std::string> allowed = sections;
     allowed.push_back("initial_velocity");  // one per region
     expect_children(root, allowed);
@@ -696,6 +699,46 @@ class SceneReader : private ElementReader {
     if (!complaint.empty()) throw InputError(p.where(), complaint);
   }
 
+  // <strength_variability>: a factor on the strength of each integration point (docs/theory.md
+  // 6.5). Applied after the initial stress, which is checked against the mean strength: a
+  // weak integration point that cannot carry its in-situ stress yields in its first update,
+  // as a soil element weaker than its stress would have yielded in the ground.
+  void read_strength_variability(Model& m) const {
+    const auto n = doc_.root().child("strength_variability");
+    if (!n) return;
+    expect_children(n, {});
+    const Parameters p = params(n, scene_schema::strength_variability());
+    const bool random = p.string("type") == "random";
+    for (const char* a : {"coefficient_of_variation", "scale_of_fluctuation", "seed"}) {
+      if (random && !p.has(a)) p.fail(a, "is required with type=\"random\"");
+      if (!random && p.has(a)) p.fail(a, "belongs to type=\"random\", not \"field\"");
+    }
+    if (random == p.has("factor")) p.fail("factor", random ? "belongs to type=\"field\", not \"random\"" : "is required with type=\"field\"");
+    const SetupContext context(m, regions_);
+    std::string complaint;
+    if (random) {
+      RandomFieldSpec spec;
+      spec.dimension = dimension_;
+      spec.correlation = p.string("correlation") == "gaussian" ? Correlation::gaussian : Correlation::markov;
+      const auto& theta = p.real_list("scale_of_fluctuation");
+      for (int a = 0; a < dimension_; ++a) {
+        if (!(theta[a] > 0)) p.fail("scale_of_fluctuation", "must be positive along every axis");
+        spec.scale_of_fluctuation[a] = theta[a];
+      }
+      spec.seed = static_cast<std::uint64_t>(p.integer("seed"));
+      spec.modes = static_cast<int>(p.integer("modes"));
+      const GaussianRandomField field(spec);
+      const double cov = p.real("coefficient_of_variation");
+      complaint = apply_strength_variability(m, context.region(p).points,
+                                             [&](const Vec3& X) { return lognormal_factor(field(X), cov); });
+    } else {
+      const std::optional<Expression> factor = position_expression(p, "factor");
+      complaint = apply_strength_variability(m, context.region(p).points,
+                                             [&](const Vec3& X) { return evaluate_at(*factor, p, "factor", X); });
+    }
+    if (!complaint.empty()) throw InputError(p.where(), complaint);
+  }
+
   // <initial_velocity region vx vy vz>: v(X) at t = 0 (after the stages); regions of two
   // elements must not overlap (the second would silently win).
   void read_initial_velocity(Simulation& sim) const {
@@ -1020,6 +1063,10 @@ std::vector<SceneElementDoc> scene_element_docs() {
        none()},
       {"periporo/initial_stress", "In-situ stress at t = 0, encoded in each material's state "
                                   "(materials without initial-stress support refuse it).", initial_stress()},
+      {"periporo/strength_variability", "A spatially variable strength: each integration point's strength "
+                                        "(its material's whole cohesion law) scaled by a factor of its reference "
+                                        "position, random or given; applied after the initial stress "
+                                        "(materials without a strength to scale refuse it).", strength_variability()},
       {"periporo/initial_velocity", "Velocity at t = 0 of the points of a region, as expressions of the reference "
                                     "position (several elements for several regions; they must not overlap).",
        initial_velocity()},

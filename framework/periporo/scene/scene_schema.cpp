@@ -161,6 +161,37 @@ ParameterSchema initial_stress() {
   return s;
 }
 
+ParameterSchema strength_variability() {
+  ParameterSchema s;
+  s.choice("type", {"random", "field"},
+           "random: a lognormal factor of mean 1 from a stationary Gaussian random field of the reference "
+           "position (docs/theory.md 6.5); field: the factor as an expression of the reference position.");
+  s.string("region", "Region whose integration points (points, or bonds with both ends in it) vary.")
+      .default_value("all");
+  s.real("coefficient_of_variation", "", "random: standard deviation over mean of the factor.")
+      .positive()
+      .optional();
+  s.real_list("scale_of_fluctuation", "m", "random: Vanmarcke's scale of fluctuation along each axis (the "
+                                           "integral of the correlation along it), e.g. '50 2.5' in 2D: long "
+                                           "horizontally, short vertically as in a layered deposit.")
+      .length_is_dimension()
+      .optional();
+  s.choice("correlation", {"markov", "gaussian"},
+           "random: markov, rho = exp(-2 |tau'|) (rough realisations); gaussian, rho = exp(-pi |tau'|^2) "
+           "(smooth); tau' = the lag divided by the scale of fluctuation axis by axis.")
+      .default_value("markov");
+  s.integer("seed", "random: seed of the realisation (the same field at every resolution and rank count).")
+      .at_least(0)
+      .optional();
+  s.integer("modes", "random: number of cosine modes of the spectral representation (its Gaussianity; the "
+                     "correlation is exact in the ensemble for any number).")
+      .at_least(1)
+      .default_value("1000");
+  s.string("factor", "field: the factor (> 0) as an expression of x, y (, z); scene parameters enter as ${name}.")
+      .optional();
+  return s;
+}
+
 ParameterSchema initial_velocity() {
   ParameterSchema s;
   s.string("region", "Region whose points start moving ('all' for every point).").default_value("all");

@@ -19,6 +19,7 @@ ParameterSchema extrusion();
 ParameterSchema ball();
 ParameterSchema checkpoint();
 ParameterSchema initial_stress();
+ParameterSchema strength_variability();
 ParameterSchema initial_velocity();
 ParameterSchema bond_failure();
 ParameterSchema stage();
