@@ -314,8 +314,13 @@ int main(int argc, char** argv) {
     bool found = false;
     for (const auto& c : configurations())
       if (c.name == name) {
-        run(pinned(c), out);
         found = true;
+        try {  // a configuration the scene refuses is reported, and the next one runs
+          run(pinned(c), out);
+        } catch (const std::exception& e) {
+          std::printf("| %s | refused: %s |\n", c.name.c_str(), e.what());
+          std::fflush(stdout);
+        }
       }
     if (!found) {
       std::fprintf(stderr, "unknown configuration '%s' (run without arguments for the list)\n", name.c_str());

@@ -137,6 +137,13 @@ same_as_one_rank slope "$slope" "$files" "2 3"
 # The same with the stage re-referencing the body at its end.
 same_as_one_rank slope_re_referenced "$slope" "$files" "2" --set "stages/stage[equilibration].re_reference=true"
 
+# The same with the clay's strength varying (a random field per bond midpoint, drawn from
+# the seed and the position alone: no communication) and the volume from the points.
+sed -e 's#<correspondence type="bond_associated"/>#<correspondence type="bond_associated" volume="points"/><strength_variability type="random" coefficient_of_variation="0.2" scale_of_fluctuation="50 2.5" seed="1"/>#' \
+  "$slope" > "$work/slope_variable.xml"
+grep -q strength_variability "$work/slope_variable.xml" || fail "the slope with a variable strength was not made"
+same_as_one_rank slope_variable "$work/slope_variable.xml" "$files" "3"
+
 # The same with bond failure (s_c = 0.02, as in docs/examples/sainte_monique.md) and
 # short-range contact.
 sed -e 's#<correspondence type="bond_associated"/>#<correspondence type="bond_associated"/><bond_failure critical_stretch="0.02"/>#' \

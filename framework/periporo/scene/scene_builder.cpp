@@ -713,7 +713,8 @@ class SceneReader : private ElementReader {
       if (random && !p.has(a)) p.fail(a, "is required with type=\"random\"");
       if (!random && p.has(a)) p.fail(a, "belongs to type=\"random\", not \"field\"");
     }
-    if (random == p.has("factor")) p.fail("factor", random ? "belongs to type=\"field\", not \"random\"" : "is required with type=\"field\"");
+    if (random && p.has("factor")) p.fail("factor", "belongs to type=\"field\", not \"random\"");
+    if (!random && !p.has("factor")) p.fail("factor", "is required with type=\"field\"");
     const SetupContext context(m, regions_);
     std::string complaint;
     if (random) {
