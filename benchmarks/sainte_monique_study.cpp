@@ -44,6 +44,9 @@ struct Configuration {
   double strength_cov = 0;
   double theta_horizontal = 50, theta_vertical = 2.5;  // m
   int seed = 1;
+  // The saturated variant (examples/sainte_monique/sainte_monique_saturated.xml: a drained
+  // skeleton, nu' = 0.3, and the pore water as a field) with the shipped weakening base.
+  bool saturated = false;
 };
 
 const std::vector<Configuration>& configurations() {
@@ -175,6 +178,20 @@ const std::vector<Configuration>& configurations() {
        {"correspondence.volume=points", "parameters.dx=1.5"}, 0, 3.0, 0.2, 50, 2.5, 2},
       {"fbar_variable_slip3_seed3_dx1.5", "fbar_variable_slip3, seed 3, at dx = 1.5 m",
        {"correspondence.volume=points", "parameters.dx=1.5"}, 0, 3.0, 0.2, 50, 2.5, 3},
+      // Without the bonds' volumetric locking in its physical form: the saturated variant,
+      // whose skeleton is drained (nu' = 0.3) and whose pore water carries the undrained
+      // bulk modulus on each point's averaged volume change.
+      {"saturated_dx1.5", "the saturated variant with the weakening base, at dx = 1.5 m", {"parameters.dx=1.5"},
+       0, 0, 0, 50, 2.5, 1, true},
+      {"saturated_slip3_dx1.5", "saturated, the clay softening to c_r over 3 m of slip, at dx = 1.5 m",
+       {"parameters.dx=1.5"}, 0, 3.0, 0, 50, 2.5, 1, true},
+      {"saturated_variable_slip3_dx1.5", "saturated_slip3 with the variable clay, at dx = 1.5 m",
+       {"parameters.dx=1.5"}, 0, 3.0, 0.2, 50, 2.5, 1, true},
+      {"saturated_variable_slip10_dx1.5", "saturated, the variable clay softening over 10 m of slip, at dx = 1.5 m",
+       {"parameters.dx=1.5"}, 0, 10.0, 0.2, 50, 2.5, 1, true},
+      {"saturated_slip3", "saturated_slip3 at dx = 0.75 m", {}, 0, 3.0, 0, 50, 2.5, 1, true},
+      {"saturated_variable_slip3", "saturated_variable_slip3 at dx = 0.75 m", {}, 0, 3.0, 0.2, 50, 2.5, 1, true},
+      {"saturated_variable_slip10", "saturated_variable_slip10 at dx = 0.75 m", {}, 0, 10.0, 0.2, 50, 2.5, 1, true},
       {"variable_theta10_dx1.5", "variable with theta 10 m x 2.5 m, at dx = 1.5 m", {"parameters.dx=1.5"}, 0, 0, 0.2,
        10, 2.5},
   };
@@ -196,10 +213,15 @@ Configuration pinned(const Configuration& c) {
 }
 
 std::string scene_text(const Configuration& c) {
-  std::ifstream in(fs::path(PERIPORO_SOURCE_DIR) / "examples/sainte_monique/sainte_monique.xml");
+  const char* file = c.saturated ? "sainte_monique_saturated.xml" : "sainte_monique.xml";
+  std::ifstream in(fs::path(PERIPORO_SOURCE_DIR) / "examples/sainte_monique" / file);
   std::stringstream s;
   s << in.rdbuf();
   std::string xml = s.str();
+  if (c.saturated) {  // the shipped scene's weakening base (its mu_residual and weakening_slip)
+    const std::string base = "friction=\"${mu}\"/>";
+    xml.replace(xml.find(base), base.size(), "friction=\"${mu}\" residual_friction=\"0.04\" weakening_slip=\"0.3\"/>");
+  }
   if (c.name.find("point") != std::string::npos) {
     const std::string bond = "<correspondence type=\"bond_associated\"/>";
     xml.replace(xml.find(bond), bond.size(), "<stabilization coefficient=\"0.5\" modulus=\"split\"/>");
