@@ -5,7 +5,8 @@
 // or the point formulation with its penalty), the time step. Each run writes its
 // outputs (VTK, point tables, landslide measures) to OUT/NAME and prints one table row:
 // points, steps, time step, wall time (stage and total), retrogression, run-out,
-// collapses, horsts on the last profile; a run that goes unstable says when and why.
+// collapses, stages of retrogression, horsts on the last profile; a run that goes
+// unstable says when and why.
 //
 // usage: sainte_monique_study [--out DIR] [--threads N] NAME...   (no NAME: list them)
 #include <tbb/global_control.h>
@@ -267,6 +268,15 @@ std::string collapse_times(const fs::path& file) {
   return out;
 }
 
+// The start times of the retrogression stages ("  from t = A s to B s: ...").
+std::string stage_times(const fs::path& file) {
+  std::ifstream in(file);
+  std::string out;
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("  from t = ", 0) == 0) out += (out.empty() ? "" : ", ") + line.substr(11, line.find(" s ") - 11);
+  return out;
+}
+
 std::string horst_angles(const fs::path& file) {
   std::ifstream in(file);
   std::string out;
@@ -305,11 +315,13 @@ void run(const Configuration& c, const fs::path& out_root) {
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const fs::path summary = dir / "landslide_summary.txt";
-  std::printf("| %s%s | %.3g | %zu | %ld | %.3g | %.1f | %.1f | %s | %s | %s (%s) | %s |\n", c.name.c_str(),
+  std::printf("| %s%s | %.3g | %zu | %ld | %.3g | %.1f | %.1f | %s | %s | %s (%s) | %s (%s) | %s |\n", c.name.c_str(),
               failure.c_str(),
               sim.model.spacing, sim.model.point_count(), sim.total_steps(), sim.time_step, stage_seconds, wall,
               summary_line(summary, "retrogression").c_str(), summary_line(summary, "run-out").c_str(),
-              summary_line(summary, "collapses").c_str(), collapse_times(summary).c_str(), horst_angles(summary).c_str());
+              summary_line(summary, "collapses").c_str(), collapse_times(summary).c_str(),
+              summary_line(summary, "retrogression stages").c_str(), stage_times(summary).c_str(),
+              horst_angles(summary).c_str());
   if (c.critical_stretch > 0)
     std::printf("|   (%s: %zu of %zu bond directions broken, %zu points detached) |\n", c.name.c_str(),
                 sim.model.broken_bonds, sim.model.bonds.bond_count(),
@@ -335,7 +347,8 @@ int main(int argc, char** argv) {
   std::unique_ptr<tbb::global_control> limit;
   if (threads > 0) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
   std::printf("| run | dx (m) | points | steps | dt (s) | stage wall (s) | total wall (s) | retrogression (m) | "
-              "run-out (m) | collapses (times, s) | horst apex angles (deg) |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "run-out (m) | collapses (times, s) | retrogression stages (start times, s) | horst apex angles (deg) "
+              "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& name : names) {
     bool found = false;
     for (const auto& c : configurations())

@@ -224,4 +224,28 @@ void attach_retrogression(std::vector<Collapse>& collapses, const std::vector<do
   }
 }
 
+std::vector<RetrogressionStage> retrogression_stages(const std::vector<double>& time,
+                                                     const std::vector<double>& retrogression, double pause,
+                                                     double min_retreat) {
+  std::vector<RetrogressionStage> stages;
+  double scarp = std::nan(""), last_advance = 0;
+  for (Size k = 0; k < time.size() && k < retrogression.size(); ++k) {
+    const double r = retrogression[k];
+    if (std::isnan(r)) continue;
+    if (std::isnan(scarp)) {  // the first movement opens the first stage
+      stages.push_back({time[k], time[k], r, r});
+    } else if (r > scarp) {
+      if (time[k] - last_advance >= pause) stages.push_back({time[k], time[k], scarp, r});  // after a standstill
+      stages.back().end = time[k];
+      stages.back().to = r;
+    } else {
+      continue;  // the scarp stands still
+    }
+    scarp = r;
+    last_advance = time[k];
+  }
+  std::erase_if(stages, [&](const RetrogressionStage& s) { return s.to - s.from < min_retreat; });
+  return stages;
+}
+
 }  // namespace periporo

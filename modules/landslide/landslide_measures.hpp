@@ -3,7 +3,8 @@
 // alone: the
 // ground surface profile, the retrogression of the back scarp behind the initial crest,
 // the run-out of the toe, the apex angle of each horst (a raised block between two
-// grabens) and the collapses (peaks of the kinetic energy). Used by the `landslide`
+// grabens), the collapses (peaks of the kinetic energy) and the stages of retrogression.
+// Used by the `landslide`
 // output and by the tests.
 #pragma once
 
@@ -83,5 +84,22 @@ std::vector<Collapse> find_collapses(const std::vector<double>& time, const std:
 // `time` (a retrogressive slide grows in steps, one per collapse).
 void attach_retrogression(std::vector<Collapse>& collapses, const std::vector<double>& time,
                           const std::vector<double>& retrogression);
+
+// A stage of retrogression: the back scarp retreating from `from` to `to` (retrogression,
+// m) between the times `start` and `end`. A retrogressive slide fails block by block: each
+// collapse moves the scarp back, then the scarp stands still until the next block fails.
+// The mass in front keeps moving meanwhile, so the kinetic energy of the whole slide may
+// show one peak for several collapses; the scarp shows each.
+struct RetrogressionStage {
+  double start = 0, end = 0;  // s
+  double from = 0, to = 0;    // m
+};
+// The stages of a retrogression history (the largest so far, NaN before any point moved):
+// its advances, grouped into one stage while each follows the one before within `pause`
+// seconds; stages that retreat by less than `min_retreat` are left out. The first stage
+// starts at the first sample with a value (the slide's first movement), from that value.
+std::vector<RetrogressionStage> retrogression_stages(const std::vector<double>& time,
+                                                     const std::vector<double>& retrogression, double pause,
+                                                     double min_retreat);
 
 }  // namespace periporo

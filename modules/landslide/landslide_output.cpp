@@ -4,6 +4,7 @@
 // retrogression and the run-out (landslide.csv); at the profile times it writes the
 // ground surface (surface_profiles.csv) and the horsts found on it (horsts.csv); at
 // the end it writes landslide_summary.txt: the collapses (kinetic-energy peaks), the
+// stages of retrogression (the scarp's retreats between standstills), the
 // final retrogression, run-out and horst apex angles, and the wall time of the run.
 // Displacements are counted from the first write (the start of the main run, after any
 // stage), kept in landslide_start.csv for a restart.
@@ -57,7 +58,9 @@ class LandslideOutput final : public Output {
         min_width_(p.has("horst_min_width") ? p.real("horst_min_width") : -1),
         fraction_(p.real("collapse_fraction")),
         separation_(p.real("collapse_separation")),
-        window_(p.real("collapse_window")) {}
+        window_(p.real("collapse_window")),
+        stage_pause_(p.real("stage_pause")),
+        stage_min_retreat_(p.has("stage_min_retreat") ? p.real("stage_min_retreat") : -1) {}
   static ParameterSchema schema() {
     ParameterSchema s;
     s.real_list("profiles_at", "s", "Times of the ground-surface profiles (the first sample at or after each).")
@@ -91,11 +94,22 @@ class LandslideOutput final : public Output {
                                        "count as one collapse.")
         .non_negative()
         .default_value("0.5");
+    // A block of the slope's height H drops through H under gravity in sqrt(2 H / g):
+    // 1.9 s for the 17 m of example 2. A scarp that stands still for longer than that saw
+    // its block come to rest or move away before the next failed.
+    s.real("stage_pause", "s", "A stage of retrogression ends when the back scarp stands still for this long "
+                               "(one stage per collapse of a retrogressive slide).")
+        .positive()
+        .default_value("2");
+    s.real("stage_min_retreat", "m", "Stages in which the scarp retreats by less than this are not counted "
+                                     "(default: the horizon, the model's resolution).")
+        .non_negative()
+        .optional();
     return s;
   }
   static const char* summary() {
     return "Slope-failure measures (x along the slope, the last axis up; 3D: the slope seen from the side): kinetic energy, retrogression, run-out, surface profiles, horst apex "
-           "angles, collapses (peaks of kinetic energy), wall time.";
+           "angles, collapses (peaks of kinetic energy), stages of retrogression, wall time.";
   }
 
   void bind(const SetupContext& context) override {
@@ -116,6 +130,7 @@ class LandslideOutput final : public Output {
     dimension_ = m.dimension;
     if (prominence_ == 0) prominence_ = 2 * m.spacing;
     if (min_width_ < 0) min_width_ = m.horizon;
+    if (stage_min_retreat_ < 0) stage_min_retreat_ = m.horizon;
   }
 
   static constexpr const char* kHistoryHeader = "step,time,kinetic_energy,retrogression,run_out,max_displacement";
@@ -210,6 +225,13 @@ class LandslideOutput final : public Output {
     out << "collapses (peaks of the kinetic energy averaged over " << window_ << " s, above " << fraction_
         << " of the largest): " << collapses.size() << "\n";
     write_collapses(out, collapses, dimension_ == 2 ? "J/m" : "J");
+    const auto stages = retrogression_stages(times_, retrogressions_, stage_pause_, stage_min_retreat_);
+    out << "retrogression stages (the scarp retreats by at least " << stage_min_retreat_
+        << " m, then stands still for " << stage_pause_ << " s; one per collapse of a retrogressive slide): "
+        << stages.size() << "\n";
+    for (const auto& st : stages)
+      out << "  from t = " << st.start << " s to " << st.end << " s: retrogression " << st.from << " -> " << st.to
+          << " m\n";
     out << "horsts on the last profile (prominence >= " << prominence_ << " m, notches narrower than " << min_width_
         << " m filled): " << last_horsts_.size() << "\n";
     write_horsts(out, last_horsts_);
@@ -337,7 +359,7 @@ class LandslideOutput final : public Output {
   Model whole_;  // the gathered body (distributed runs only)
   std::vector<double> profile_times_;
   double toe_;
-  double threshold_, prominence_, min_width_, fraction_, separation_, window_;
+  double threshold_, prominence_, min_width_, fraction_, separation_, window_, stage_pause_, stage_min_retreat_;
   SlopeReference reference_;
   std::filesystem::path directory_;
   CsvFile history_, profiles_, horsts_;

@@ -12,15 +12,18 @@
 //   unstable over 6 s;
 // - the coarsest slope (dx = 1.5 m) on a weak base (mu = 0.04, a weak layer at the toe
 //   level): the slide starts at the toe and retrogresses beyond two slope heights
-//   (34 m) within 8 s, stably. The paper's five collapses are not reproduced (one
-//   kinetic-energy peak; docs/examples/sainte_monique.md), so the test does not ask for
-//   them.
+//   (34 m) within 8 s, stably;
+// - the spread (issue 15): the saturated variant at dx = 1.5 m with the weakening base
+//   and a brittle clay retrogresses in at least two stages, beyond two slope heights,
+//   stably. The kinetic energy of the whole slide has one peak in every run
+//   (docs/examples/sainte_monique.md), so the stages are counted on the scarp.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 
 #include "modules/landslide/landslide_measures.hpp"
 #include "periporo/base/temporary_directory.hpp"
@@ -251,4 +254,52 @@ TEST_CASE("Sainte-Monique saturated: the equilibrated start is geostatic with a 
   CHECK(m.time == Approx(12));               // no instability stopped the run
   CHECK(peak_kinetic > 1e4);                 // the slope did fail (the collapse near 2 s)
   CHECK(last_kinetic < 0.2 * peak_kinetic);  // and it is coming to rest, not running away
+}
+
+TEST_CASE("Sainte-Monique saturated, coarse, brittle: the spread retrogresses in stages beyond two slope heights, "
+          "stably") {
+  // The saturated variant (no volumetric locking of the bonds: the fluid carries the
+  // undrained bulk modulus on each point's averaged volume change) with the shipped
+  // scene's weakening base and the clay softening to c_r over 3 m of slip, dx = 1.5 m,
+  // 18 s (the study's saturated_slip3_dx1.5: stages from 0.9 s to 51.75 m, from 14.2 s to
+  // 78.75 m, then two more by 38 s; docs/examples/sainte_monique.md, sixth round). The
+  // stages: the scarp's retreats between standstills of 2 s (the time a block of the
+  // slope's height takes to fall through it, sqrt(2 H / g) = 1.9 s), each of at least a
+  // horizon (landslide_measures.hpp).
+  std::ifstream in(examples / "sainte_monique_saturated.xml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  const auto edit = [&xml](const std::string& from, const std::string& to) {
+    const auto at = xml.find(from);
+    REQUIRE(at != std::string::npos);
+    xml.replace(at, from.size(), to);
+  };
+  edit("friction=\"${mu}\"/>", "friction=\"${mu}\" residual_friction=\"0.04\" weakening_slip=\"0.3\"/>");
+  edit("softening_modulus=\"${h}\"", "slip_softening_modulus=\"${(cr - c0) / 3}\" band_width=\"${3.015 * dx}\"");
+  testing::Environment env;
+  SceneOptions options;
+  options.overrides = {"parameters.dx=1.5", "integrator.end_time=18", "outputs/output[vtk].at=38"};
+  Scene scene = build_scene_from_text(xml, "sainte_monique_saturated.xml", env.registry, env.plugins, options);
+  Simulation& sim = *scene.simulation;
+  const Model& m = sim.model;
+  const SlopeReference ref = slope_reference(m);
+  std::vector<double> start, times, scarp;  // the retrogression so far, every 0.05 s as the output samples it
+  const TemporaryDirectory scratch("periporo_slope_spread");
+  sim.run(scratch.path(), [&](const Progress& p) {
+    if (!p.stage.empty()) return;
+    if (start.empty()) start = m.displacement;
+    if (!times.empty() && p.time < times.back() + 0.05 - 1e-9) return;
+    const double now = retrogression(m, ref, 1.0, start);
+    times.push_back(p.time);
+    scarp.push_back(scarp.empty() || std::isnan(scarp.back()) || now > scarp.back() ? now : scarp.back());
+  });
+  const auto stages = retrogression_stages(times, scarp, 2.0, m.horizon);
+  std::ostringstream listed;
+  for (const auto& st : stages) listed << " [" << st.start << "-" << st.end << " s: " << st.from << " -> " << st.to << " m]";
+  INFO(stages.size() << " stages:" << listed.str());
+  CHECK(m.time == Approx(18));  // no instability stopped the run
+  REQUIRE(stages.size() >= 2);
+  CHECK(stages.front().from < 0);             // the first block fails in front of the crest: at the toe
+  CHECK(stages.back().to > 2 * 17.0);         // beyond two slope heights (measured 77.25 m)
 }

@@ -128,6 +128,70 @@ TEST_CASE("landslide measures: each collapse carries the retrogression it added"
   CHECK(c[2].added == Approx(7));
 }
 
+// A scarp history sampled every 0.05 s, as the output writes it: nothing has moved before
+// 1 s; the first block fails 5 m in front of the crest at 1 s and the scarp steps back
+// 0.75 m (one spacing) every 0.3 s until 4 s; it stands still for 4 s; a second stage steps
+// back from 8 s to 10 s; a single step of 0.75 m at 13 s; a third stage from 16 s to 17.5 s.
+// Between stages the ringing moves the value 0.5 m below the scarp and back.
+namespace {
+std::vector<double> staircase_times() {
+  std::vector<double> t;
+  for (int k = 0; k <= 400; ++k) t.push_back(0.05 * k);
+  return t;
+}
+std::vector<double> staircase(const std::vector<double>& t) {
+  std::vector<double> r;
+  const auto steps = [](double s, double from, double to) {  // 0.75 m at from, from + 0.3, ... up to `to`
+    return s < from ? 0.0 : 0.75 * (1 + std::floor((std::min(s, to) - from) / 0.3 + 1e-9));
+  };
+  for (double s : t) {
+    if (s < 1 - 1e-9) {
+      r.push_back(std::nan(""));
+      continue;
+    }
+    const double scarp = -5 + steps(s, 1.3, 4.0) + steps(s, 8.0, 10.0) + (s >= 13 - 1e-9 ? 0.75 : 0) + steps(s, 16.0, 17.5);
+    const bool ringing = (s > 5 && s < 6) || (s > 11 && s < 12);
+    r.push_back(ringing ? scarp - 0.5 : scarp);
+  }
+  return r;
+}
+}  // namespace
+
+TEST_CASE("landslide measures: the stages of retrogression are the scarp's retreats between standstills") {
+  const auto t = staircase_times();
+  const auto r = staircase(t);
+  // Stage 1: 1.3 s to 4.0 s, 10 steps (1.3 + 9 x 0.3 = 4.0), from -5 to 2.5 m.
+  // Stage 2: 8.0 s to 9.8 s, 7 steps, 2.5 to 7.75 m. Then 0.75 m at 13 s (8.5 m).
+  // Stage 3: 16.0 s to 17.5 s, 6 steps, 8.5 to 13 m.
+  const auto stages = retrogression_stages(t, r, 2.0, 2.25);
+  REQUIRE(stages.size() == 3);
+  CHECK(stages[0].start == Approx(1.0));  // the first movement opens it
+  CHECK(stages[0].end == Approx(4.0));
+  CHECK(stages[0].from == Approx(-5));
+  CHECK(stages[0].to == Approx(2.5));
+  CHECK(stages[1].start == Approx(8.0));
+  CHECK(stages[1].end == Approx(9.8));
+  CHECK(stages[1].from == Approx(2.5));
+  CHECK(stages[1].to == Approx(7.75));
+  CHECK(stages[2].start == Approx(16.0));
+  CHECK(stages[2].from == Approx(8.5));  // after the single step, which is no stage
+  CHECK(stages[2].to == Approx(13.0));
+  SECTION("a retreat shorter than min_retreat counts once it is allowed") {
+    const auto all = retrogression_stages(t, r, 2.0, 0);
+    REQUIRE(all.size() == 4);
+    CHECK(all[2].start == Approx(13.0));
+    CHECK(all[2].to - all[2].from == Approx(0.75));
+  }
+  SECTION("standstills shorter than the pause join the stages around them") {
+    CHECK(retrogression_stages(t, r, 3.5, 2.25).size() == 2);  // only the 4 s standstill separates
+    CHECK(retrogression_stages(t, r, 5.0, 2.25).size() == 1);
+    CHECK(retrogression_stages(t, r, 0.25, 2.25).empty());  // every 0.3 s step is its own 0.75 m stage
+  }
+  SECTION("a slide that never moved has no stage") {
+    CHECK(retrogression_stages(t, std::vector<double>(t.size(), std::nan("")), 2.0, 2.25).empty());
+  }
+}
+
 TEST_CASE("landslide measures: the output fills cracks narrower than a horizon before it seeks horsts") {
   // The lattice slope of the test below with one column of points on its face (X in
   // [11, 11.5)) moved down by 2 m: a crack one spacing wide. By default (closing over
