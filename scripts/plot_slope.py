@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Figures of a slope-failure run (examples/sainte_monique): ground surface profiles,
 the kinetic energy with the detected collapses and the retrogression / run-out
-histories, and the point fields at the snapshot times in the deformed configuration.
+histories (the stages of retrogression shaded), and the point fields at the snapshot
+times in the deformed configuration.
 
 usage: plot_slope.py RUN_FOLDER [--out PREFIX] [--window X0 X1] [--title TEXT]
                      [--field RETROGRESSION RUN_OUT]
@@ -76,6 +77,12 @@ def plot_history(folder, prefix, title, collapses, energy_unit="kJ/m"):
     retro = [float(r["retrogression"]) if r["retrogression"] not in ("nan", "-nan") else math.nan for r in data]
     b.plot(t, retro, label="retrogression (crest to back scarp)")
     b.plot(t, [float(r["run_out"]) for r in data], label="run-out (front advance)")
+    # The stages of retrogression (the scarp's retreats between standstills), shaded.
+    summary = (folder / "landslide_summary.txt").read_text()
+    stages = re.findall(r"^  from t = ([-\d.e+]+) s to ([-\d.e+]+) s", summary, re.M)
+    for k, (start, end) in enumerate(stages):
+        b.axvspan(float(start), float(end), color="tab:green", alpha=0.15, lw=0,
+                  label="retrogression stages" if k == 0 else None)
     b.set_xlabel("time (s)")
     b.set_ylabel("m")
     b.legend(fontsize=8)
