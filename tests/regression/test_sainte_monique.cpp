@@ -20,6 +20,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -263,9 +264,9 @@ TEST_CASE("Sainte-Monique saturated, coarse, brittle: the spread retrogresses in
   // scene's weakening base and the clay softening to c_r over 3 m of slip, dx = 1.5 m,
   // 18 s (the study's saturated_slip3_dx1.5: stages from 0.9 s to 51.75 m, from 14.2 s to
   // 78.75 m, then two more by 38 s; docs/examples/sainte_monique.md, sixth round). The
-  // stages: the scarp's retreats between standstills of 2 s (the time a block of the
-  // slope's height takes to fall through it, sqrt(2 H / g) = 1.9 s), each of at least a
-  // horizon (landslide_measures.hpp).
+  // stages, as the landslide output counts them by default: the scarp's retreats between
+  // standstills of 2 s (the time a block of the slope's height takes to fall through it,
+  // sqrt(2 H / g) = 1.9 s), each of at least a horizon (landslide_measures.hpp).
   std::ifstream in(examples / "sainte_monique_saturated.xml");
   std::stringstream text;
   text << in.rdbuf();
@@ -281,23 +282,22 @@ TEST_CASE("Sainte-Monique saturated, coarse, brittle: the spread retrogresses in
   SceneOptions options;
   options.overrides = {"parameters.dx=1.5", "integrator.end_time=18", "outputs/output[vtk].at=38"};
   Scene scene = build_scene_from_text(xml, "sainte_monique_saturated.xml", env.registry, env.plugins, options);
-  Simulation& sim = *scene.simulation;
-  const Model& m = sim.model;
-  const SlopeReference ref = slope_reference(m);
-  std::vector<double> start, times, scarp;  // the retrogression so far, every 0.05 s as the output samples it
   const TemporaryDirectory scratch("periporo_slope_spread");
-  sim.run(scratch.path(), [&](const Progress& p) {
-    if (!p.stage.empty()) return;
-    if (start.empty()) start = m.displacement;
-    if (!times.empty() && p.time < times.back() + 0.05 - 1e-9) return;
-    const double now = retrogression(m, ref, 1.0, start);
-    times.push_back(p.time);
-    scarp.push_back(scarp.empty() || std::isnan(scarp.back()) || now > scarp.back() ? now : scarp.back());
-  });
-  const auto stages = retrogression_stages(times, scarp, 2.0, m.horizon);
-  std::ostringstream listed;
-  for (const auto& st : stages) listed << " [" << st.start << "-" << st.end << " s: " << st.from << " -> " << st.to << " m]";
-  INFO(stages.size() << " stages:" << listed.str());
+  scene.simulation->run(scratch.path());
+  // The scene's own landslide output: "  from t = A s to B s: retrogression R0 -> R1 m".
+  std::ifstream summary(scratch.path() / "landslide_summary.txt");
+  std::vector<RetrogressionStage> stages;
+  std::string listed;
+  for (std::string line; std::getline(summary, line);) {
+    RetrogressionStage st;
+    if (std::sscanf(line.c_str(), "  from t = %lf s to %lf s: retrogression %lf -> %lf m", &st.start, &st.end,
+                    &st.from, &st.to) == 4) {
+      stages.push_back(st);
+      listed += " [" + line.substr(2) + "]";
+    }
+  }
+  const Model& m = scene.simulation->model;
+  INFO(stages.size() << " stages:" << listed);
   CHECK(m.time == Approx(18));  // no instability stopped the run
   REQUIRE(stages.size() >= 2);
   CHECK(stages.front().from < 0);             // the first block fails in front of the crest: at the toe
