@@ -4,7 +4,9 @@
 // slope.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include "modules/landslide/landslide_measures.hpp"
@@ -231,6 +233,58 @@ TEST_CASE("landslide measures: crest, front, retrogression and run-out of a latt
   m.update_positions();
   CHECK(retrogression(m, ref, 0.5) == Approx(ref.crest_x - 8.25).margin(1e-9));
   CHECK(run_out(m, ref) == Approx(1.0));
+}
+
+TEST_CASE("landslide measures: the output's summary lists the stages of retrogression, by its defaults") {
+  // The lattice slope (crest at 10 m, spacing 0.5, horizon 1.5 m), its points behind a
+  // scarp at x_s displaced 2 m, driven by hand through the output every 0.1 s: x_s steps
+  // back 0.5 m every 0.2 s from 10 m to 7 m (1 s to 2 s), stands still 3 s, steps back to
+  // 4 m (5 s to 6 s), stands still 1.2 s (less than the default pause of 2 s: the same
+  // stage), steps back to 3 m (7.2 s to 7.4 s), and at 10 s by 1 m at once, less than the
+  // default minimum retreat (the horizon): two stages.
+  testing::Environment env;
+  Scene scene = env.build(lattice_slope(2, "<outputs><output type=\"landslide\"/></outputs>\n"));
+  Model& m = scene.simulation->model;
+  REQUIRE(m.horizon == Approx(1.5).margin(0.01));
+  Output& out = *scene.simulation->outputs.at(0).output;
+  const TemporaryDirectory scratch("periporo_landslide_stages");
+  out.open(scratch.path());
+  const auto scarp_at = [](double t) {
+    const auto back = [t](double from, double length) {  // 0.5 m every 0.2 s from `from`
+      return t < from - 1e-9 ? 0.0 : std::min(length, 0.5 * (1 + std::floor((t - from) / 0.2 + 1e-9)));
+    };
+    return 10.0 - back(1.0, 3.0) - back(5.0, 3.0) - back(7.2, 1.0) - (t >= 10 - 1e-9 ? 1.0 : 0.0);
+  };
+  for (int k = 0; k <= 120; ++k) {
+    m.time = 0.1 * k;
+    m.step = k;
+    const double x_s = k < 10 ? 1e9 : scarp_at(m.time);  // nothing moves before 1 s
+    for (Size i = 0; i < m.point_count(); ++i) m.displacement[2 * i] = m.reference_position[2 * i] > x_s ? 2.0 : 0.0;
+    m.update_positions();
+    out.write(m);
+  }
+  out.close();
+  std::ifstream in(scratch.path() / "landslide_summary.txt");
+  std::vector<std::array<double, 4>> stages;
+  Size counted = 99;
+  for (std::string line; std::getline(in, line);) {
+    std::array<double, 4> v{};
+    if (std::sscanf(line.c_str(), "  from t = %lf s to %lf s: retrogression %lf -> %lf m", &v[0], &v[1], &v[2], &v[3]) == 4)
+      stages.push_back(v);
+    if (line.rfind("retrogression stages", 0) == 0) counted = std::stoul(line.substr(line.rfind(':') + 1));
+  }
+  REQUIRE(stages.size() == 2);
+  CHECK(counted == 2);
+  // Retrogression = crest - (x_s + 0.25), the first cell centre beyond the scarp.
+  const double crest = slope_reference(m).crest_x;
+  CHECK(stages[0].at(0) == Approx(1.0));
+  CHECK(stages[0].at(1) == Approx(2.0));  // 10 - 7 = 3 m in steps of 0.5 m: the 6th step at 2.0 s
+  CHECK(stages[0].at(2) == Approx(crest - 9.75));  // the first movement, x_s = 9.5 m at 1 s
+  CHECK(stages[0].at(3) == Approx(crest - 7.25));
+  CHECK(stages[1].at(0) == Approx(5.0));
+  CHECK(stages[1].at(1) == Approx(7.4));
+  CHECK(stages[1].at(2) == Approx(crest - 7.25));
+  CHECK(stages[1].at(3) == Approx(crest - 3.25));
 }
 
 TEST_CASE("landslide measures: a slope facing -x is refused at the output, one facing +x accepted") {
