@@ -260,20 +260,17 @@ std::string summary_line(const fs::path& file, const std::string& start) {
   return "?";
 }
 
-std::string collapse_times(const fs::path& file) {
+// The times listed in the summary on lines that start with `prefix`, up to " s": the
+// collapses ("  t = T s, kinetic ...") and the starts of the retrogression stages
+// ("  from t = A s to B s: ...").
+std::string listed_times(const fs::path& file, const std::string& prefix) {
   std::ifstream in(file);
   std::string out;
   for (std::string line; std::getline(in, line);)
-    if (line.rfind("  t = ", 0) == 0) out += (out.empty() ? "" : ", ") + line.substr(6, line.find(" s,") - 6);
-  return out;
-}
-
-// The start times of the retrogression stages ("  from t = A s to B s: ...").
-std::string stage_times(const fs::path& file) {
-  std::ifstream in(file);
-  std::string out;
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("  from t = ", 0) == 0) out += (out.empty() ? "" : ", ") + line.substr(11, line.find(" s ") - 11);
+    if (line.rfind(prefix, 0) == 0) {
+      const auto end = line.find(" s", prefix.size());
+      out += (out.empty() ? "" : ", ") + line.substr(prefix.size(), end - prefix.size());
+    }
   return out;
 }
 
@@ -319,8 +316,8 @@ void run(const Configuration& c, const fs::path& out_root) {
               failure.c_str(),
               sim.model.spacing, sim.model.point_count(), sim.total_steps(), sim.time_step, stage_seconds, wall,
               summary_line(summary, "retrogression").c_str(), summary_line(summary, "run-out").c_str(),
-              summary_line(summary, "collapses").c_str(), collapse_times(summary).c_str(),
-              summary_line(summary, "retrogression stages").c_str(), stage_times(summary).c_str(),
+              summary_line(summary, "collapses").c_str(), listed_times(summary, "  t = ").c_str(),
+              summary_line(summary, "retrogression stages").c_str(), listed_times(summary, "  from t = ").c_str(),
               horst_angles(summary).c_str());
   if (c.critical_stretch > 0)
     std::printf("|   (%s: %zu of %zu bond directions broken, %zu points detached) |\n", c.name.c_str(),
