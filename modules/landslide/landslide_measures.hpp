@@ -4,8 +4,7 @@
 // ground surface profile, the retrogression of the back scarp behind the initial crest,
 // the run-out of the toe, the apex angle of each horst (a raised block between two
 // grabens), the collapses (peaks of the kinetic energy) and the stages of retrogression.
-// Used by the `landslide`
-// output and by the tests.
+// Used by the `landslide` output and by the tests.
 #pragma once
 
 #include <cmath>
