@@ -1,9 +1,9 @@
 // Measures of a slope failure, x horizontal and the last axis up (y in 2D, z in 3D: in 3D
 // every y is projected on the x-z section, the slope seen from the side), from the model
 // alone: the ground surface profile, the retrogression of the back scarp behind the
-// initial crest, the run-out of the toe, the apex angle of each horst (a raised block between two
-// grabens), the collapses (peaks of the kinetic energy) and the stages of retrogression.
-// Used by the `landslide` output and by the tests.
+// initial crest, the run-out of the toe, the apex angle of each horst (a raised block
+// between two grabens), the collapses (peaks of the kinetic energy) and the stages of
+// retrogression. Used by the `landslide` output and by the tests.
 #pragma once
 
 #include <cmath>
