@@ -101,3 +101,7 @@ find_program(PERIPORO_PYTHON3 python3 HINTS /usr/bin REQUIRED)
 add_test(NAME "scripts: slope_localisation.py finds the dips of known shear bands"
          COMMAND ${PERIPORO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_slope_localisation.py)
 set_tests_properties("scripts: slope_localisation.py finds the dips of known shear bands" PROPERTIES LABELS scripts)
+add_test(NAME "scripts: retrogression_stages.py counts the stages of a known scarp history"
+         COMMAND ${PERIPORO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_retrogression_stages.py)
+set_tests_properties("scripts: retrogression_stages.py counts the stages of a known scarp history"
+                     PROPERTIES LABELS scripts)
