@@ -24,10 +24,13 @@ export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/scripts/lsan.supp:print_s
 # pore-fluid tests do not; Terzaghi's and Mandel's problems (8 and 4 minutes under the
 # sanitizers: thousands of sub-cycled steps at three resolutions) run the same flow,
 # coupling and boundary code as the Darcy patch, closed-body, undrained, restart and
-# failed-step tests, which stay. They are left to the plain test run to keep CI near 30
-# minutes. PERIPORO_SANITIZE_ALL=1 runs them too.
+# failed-step tests, which stay. The bond-associated determinism regression (three
+# plastic runs on one and two threads each, 9 minutes under the sanitizers) checks an
+# identity of the thread scheduling that the sanitizers do not see, on force code that
+# the bond-associated verification tests run under them. They are left to the plain test
+# run to keep CI near 30 minutes. PERIPORO_SANITIZE_ALL=1 runs them too.
 if [ "${PERIPORO_SANITIZE_ALL:-0}" = 1 ]; then
   ctest --output-on-failure -j "$(nproc)" "$@"
 else
-  ctest --output-on-failure -j "$(nproc)" -E "example 1: peak near|Sainte-Monique|drained limit carries|Terzaghi's consolidation|Mandel's problem" "$@"
+  ctest --output-on-failure -j "$(nproc)" -E "example 1: peak near|Sainte-Monique|drained limit carries|Terzaghi's consolidation|Mandel's problem|bitwise identical on one and two threads" "$@"
 fi
