@@ -20,7 +20,6 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -28,6 +27,7 @@
 
 #include "modules/landslide/landslide_measures.hpp"
 #include "periporo/base/temporary_directory.hpp"
+#include "landslide_summary.hpp"
 #include "periporo/simulation/model.hpp"
 #include "scene_fixture.hpp"
 
@@ -284,20 +284,12 @@ TEST_CASE("Sainte-Monique saturated, coarse, brittle: the spread retrogresses in
   Scene scene = build_scene_from_text(xml, "sainte_monique_saturated.xml", env.registry, env.plugins, options);
   const TemporaryDirectory scratch("periporo_slope_spread");
   scene.simulation->run(scratch.path());
-  // The scene's own landslide output: "  from t = A s to B s: retrogression R0 -> R1 m".
-  std::ifstream summary(scratch.path() / "landslide_summary.txt");
-  std::vector<RetrogressionStage> stages;
-  std::string listed;
-  for (std::string line; std::getline(summary, line);) {
-    RetrogressionStage st;
-    if (std::sscanf(line.c_str(), "  from t = %lf s to %lf s: retrogression %lf -> %lf m", &st.start, &st.end,
-                    &st.from, &st.to) == 4) {
-      stages.push_back(st);
-      listed += " [" + line.substr(2) + "]";
-    }
-  }
+  // The scene's own landslide output.
+  const auto stages = testing::stages_in_summary(scratch.path() / "landslide_summary.txt");
+  std::ostringstream listed;
+  for (const auto& st : stages) listed << " [" << st.start << "-" << st.end << " s: " << st.from << " -> " << st.to << " m]";
   const Model& m = scene.simulation->model;
-  INFO(stages.size() << " stages:" << listed);
+  INFO(stages.size() << " stages:" << listed.str());
   CHECK(m.time == Approx(18));  // no instability stopped the run
   REQUIRE(stages.size() >= 2);
   CHECK(stages.front().from < 0);             // the first block fails in front of the crest: at the toe

@@ -4,11 +4,10 @@
 // slope.
 #include <catch2/catch.hpp>
 
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 
+#include "landslide_summary.hpp"
 #include "modules/landslide/landslide_measures.hpp"
 #include "periporo/base/temporary_directory.hpp"
 #include "periporo/simulation/model.hpp"
@@ -264,27 +263,23 @@ TEST_CASE("landslide measures: the output's summary lists the stages of retrogre
     out.write(m);
   }
   out.close();
+  const auto stages = testing::stages_in_summary(scratch.path() / "landslide_summary.txt");
   std::ifstream in(scratch.path() / "landslide_summary.txt");
-  std::vector<std::array<double, 4>> stages;
   Size counted = 99;
-  for (std::string line; std::getline(in, line);) {
-    std::array<double, 4> v{};
-    if (std::sscanf(line.c_str(), "  from t = %lf s to %lf s: retrogression %lf -> %lf m", &v[0], &v[1], &v[2], &v[3]) == 4)
-      stages.push_back(v);
+  for (std::string line; std::getline(in, line);)
     if (line.rfind("retrogression stages", 0) == 0) counted = std::stoul(line.substr(line.rfind(':') + 1));
-  }
   REQUIRE(stages.size() == 2);
   CHECK(counted == 2);
   // Retrogression = crest - (x_s + 0.25), the first cell centre beyond the scarp.
   const double crest = slope_reference(m).crest_x;
-  CHECK(stages[0].at(0) == Approx(1.0));
-  CHECK(stages[0].at(1) == Approx(2.0));  // 10 - 7 = 3 m in steps of 0.5 m: the 6th step at 2.0 s
-  CHECK(stages[0].at(2) == Approx(crest - 9.75));  // the first movement, x_s = 9.5 m at 1 s
-  CHECK(stages[0].at(3) == Approx(crest - 7.25));
-  CHECK(stages[1].at(0) == Approx(5.0));
-  CHECK(stages[1].at(1) == Approx(7.4));
-  CHECK(stages[1].at(2) == Approx(crest - 7.25));
-  CHECK(stages[1].at(3) == Approx(crest - 3.25));
+  CHECK(stages[0].start == Approx(1.0));
+  CHECK(stages[0].end == Approx(2.0));  // 10 - 7 = 3 m in steps of 0.5 m: the 6th step at 2.0 s
+  CHECK(stages[0].from == Approx(crest - 9.75));  // the first movement, x_s = 9.5 m at 1 s
+  CHECK(stages[0].to == Approx(crest - 7.25));
+  CHECK(stages[1].start == Approx(5.0));
+  CHECK(stages[1].end == Approx(7.4));
+  CHECK(stages[1].from == Approx(crest - 7.25));
+  CHECK(stages[1].to == Approx(crest - 3.25));
 }
 
 TEST_CASE("landslide measures: a slope facing -x is refused at the output, one facing +x accepted") {
