@@ -38,7 +38,7 @@ struct Configuration {
   std::vector<std::string> overrides;
   double critical_stretch = 0;  // > 0: bond failure and short-range contact
   // > 0: softening per unit plastic slip, the residual reached after this slip (m) across
-  // a band one horizon wide (slip_softening_modulus = (c_r - c0) / slip, band_width = delta)
+  // a band one horizon wide (the scenes' h_slip = (c_r - c0) / slip, band = delta)
   double slip_to_residual = 0;
   // > 0: the clay's undrained strength varies in space (docs/theory.md 6.5), a lognormal
   // random field of this coefficient of variation, with the scales of fluctuation below.
@@ -46,7 +46,8 @@ struct Configuration {
   double theta_horizontal = 50, theta_vertical = 2.5;  // m
   int seed = 1;
   // The saturated variant (examples/sainte_monique/sainte_monique_saturated.xml: a drained
-  // skeleton, nu' = 0.3, and the pore water as a field) with the shipped weakening base.
+  // skeleton, nu' = 0.3, and the pore water as a field), whose base weakens as the shipped
+  // scene's.
   bool saturated = false;
 };
 
@@ -223,10 +224,6 @@ std::string scene_text(const Configuration& c) {
   std::stringstream s;
   s << in.rdbuf();
   std::string xml = s.str();
-  if (c.saturated) {  // the shipped scene's weakening base (its mu_residual and weakening_slip)
-    const std::string base = "friction=\"${mu}\"/>";
-    xml.replace(xml.find(base), base.size(), "friction=\"${mu}\" residual_friction=\"0.04\" weakening_slip=\"0.3\"/>");
-  }
   if (c.name.find("point") != std::string::npos) {
     const std::string bond = "<correspondence type=\"bond_associated\"/>";
     xml.replace(xml.find(bond), bond.size(), "<stabilization coefficient=\"0.5\" modulus=\"split\"/>");
@@ -244,13 +241,19 @@ std::string scene_text(const Configuration& c) {
                 << c.seed << "\"/>\n\n";
     xml.insert(xml.find("  <stages>"), variability.str());
   }
-  if (c.slip_to_residual > 0) {
-    const std::string per_strain = "softening_modulus=\"${h}\"";
-    std::ostringstream per_slip;
-    per_slip << "slip_softening_modulus=\"${(cr - c0) / " << c.slip_to_residual << "}\" band_width=\"${3.015 * dx}\"";
-    xml.replace(xml.find(per_strain), per_strain.size(), per_slip.str());
-  }
   return xml;
+}
+
+// The configuration's overrides, and its softening per slip as the scenes' h_slip (their
+// band is one horizon wide).
+std::vector<std::string> overrides(const Configuration& c) {
+  std::vector<std::string> out = c.overrides;
+  if (c.slip_to_residual > 0) {
+    std::ostringstream per_slip;
+    per_slip << "parameters.h_slip=(cr - c0) / " << c.slip_to_residual;
+    out.push_back(per_slip.str());
+  }
+  return out;
 }
 
 std::string summary_line(const fs::path& file, const std::string& start) {
@@ -289,7 +292,7 @@ void run(const Configuration& c, const fs::path& out_root) {
   Registry registry = Registry::with_builtins();
   PluginLoader plugins({PERIPORO_TEST_PLUGIN_DIR});
   SceneOptions options;
-  options.overrides = c.overrides;
+  options.overrides = overrides(c);
   const auto start = std::chrono::steady_clock::now();
   Scene scene = build_scene_from_text(scene_text(c), "sainte_monique.xml", registry, plugins, options);
   Simulation& sim = *scene.simulation;

@@ -58,13 +58,18 @@
   - softening: the paper's h = -1 kPa per unit equivalent plastic shear strain (35 to
     10 kPa over a strain of 25, practically none); the study tries -0.1 to -0.5 MPa
     (set parameters.h=-3e5); -3G/a2 = -579 kPa is the steepest the local return map
-    admits at E = 1 MPa;
+    admits at E = 1 MPa. The material takes it per unit plastic slip across a band
+    one horizon wide (band = 3.015 dx), h_slip = h / (sqrt(3) band), which is the same
+    h per unit strain at every dx (docs/theory.md 4.3). A softening regularised by the
+    band instead, to c_r over a slip of S metres whatever the resolution, is
+    set "parameters.h_slip=(cr - c0) / S" (the docs page runs S = 3 and 10 m);
   - no bond failure and no contact by default: the runs with both are in the docs page
     (add <bond_failure critical_stretch=".."/> and a short_range_contact boundary).
 -->
 <periporo dimension="2" title="paper example 2: Sainte-Monique retrogressive slope failure">
   <parameters dx="0.75" H="17" angle="24" plateau="335" erosion="3" below_toe="0" front="60"
-              c0="35e3" cr="1e4" h="-1e3" mu_effective="0.3" mu="mu_effective * (1480 - 1000) / 1480"
+              c0="35e3" cr="1e4" h="-1e3" band="3.015 * dx" h_slip="h / (sqrt(3) * band)"
+              mu_effective="0.3" mu="mu_effective * (1480 - 1000) / 1480"
               mu_residual="0.04" weakening_slip="0.3"
               equilibration="10" safety="0.4"
               crest="plateau" face_foot="plateau + (H - erosion) / tan(angle*deg)"
@@ -80,7 +85,7 @@
   <materials>
     <material name="clay" type="drucker_prager" density="1480"
               youngs_modulus="1e6" poisson_ratio="0.495"
-              cohesion="${c0}" residual_cohesion="${cr}" softening_modulus="${h}"
+              cohesion="${c0}" residual_cohesion="${cr}" slip_softening_modulus="${h_slip}" band_width="${band}"
               a1="0" a2="${sqrt(3)}" a3="0"/>
   </materials>
 

@@ -24,12 +24,19 @@
   - phi = 0 as in the paper: the strength does not depend on the effective stress, so
     the clay's strength is the dry scene's. The base friction stays on the total normal
     stress (the contact sees the total force): mu_effective (1480 - 1000) / 1480 as in
-    sainte_monique.xml;
+    sainte_monique.xml, and it weakens with slip as there (parameters mu_residual and
+    weakening_slip; a constant friction: set parameters.mu_residual=mu);
+  - the brittle variant of the docs page (sixth round: the spread retrogresses in stages)
+    is one set away: the clay softening to c_r over 3 m of slip across a band one
+    horizon wide, set "parameters.h_slip=(cr - c0) / 3" (the softening parameters are
+    sainte_monique.xml's);
   - outputs add pore_pressure and effective_stress.
 -->
 <periporo dimension="2" title="paper example 2 saturated: Sainte-Monique with the pore water as a field">
   <parameters dx="0.75" H="17" angle="24" plateau="335" erosion="3" below_toe="0" front="60"
-              c0="35e3" cr="1e4" h="-1e3" mu_effective="0.3" mu="mu_effective * (1480 - 1000) / 1480"
+              c0="35e3" cr="1e4" h="-1e3" band="3.015 * dx" h_slip="h / (sqrt(3) * band)"
+              mu_effective="0.3" mu="mu_effective * (1480 - 1000) / 1480"
+              mu_residual="0.04" weakening_slip="0.3"
               equilibration="10" safety="0.4"
               crest="plateau" face_foot="plateau + (H - erosion) / tan(angle*deg)"
               front_end="face_foot + front"
@@ -47,7 +54,7 @@
   <materials>
     <material name="clay" type="drucker_prager" density="1480"
               bulk_modulus="${K_drained}" shear_modulus="${G}"
-              cohesion="${c0}" residual_cohesion="${cr}" softening_modulus="${h}"
+              cohesion="${c0}" residual_cohesion="${cr}" slip_softening_modulus="${h_slip}" band_width="${band}"
               a1="0" a2="${sqrt(3)}" a3="0"/>
   </materials>
 
@@ -90,7 +97,8 @@
   <boundary_conditions>
     <boundary type="body_force" region="all" acceleration="0 -9.81"/>
     <boundary type="prescribed_displacement" region="left_side" component="x" value="0"/>
-    <boundary type="frictional_plane" region="all" point="0 0" normal="0 1" friction="${mu}"/>
+    <boundary type="frictional_plane" region="all" point="0 0" normal="0 1" friction="${mu}"
+              residual_friction="${mu_residual}" weakening_slip="${weakening_slip}"/>
     <boundary name="retaining" type="prescribed_displacement" region="slope_face" component="x" value="0"/>
     <boundary name="retaining" type="prescribed_displacement" region="slope_face" component="y" value="0"/>
   </boundary_conditions>

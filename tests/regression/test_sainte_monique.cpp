@@ -236,9 +236,10 @@ TEST_CASE("Sainte-Monique saturated: the equilibrated start is geostatic with a 
     CHECK(worst_h < 0.05);
     CHECK(worst_p < 0.05);
   }
-  // The slide at dx = 1.5 m, 12 s: the point-gradient coupling of the fluid on bonds went
-  // unstable at 11.4 s here (a bond inverted; docs/theory.md 9.1).
-  Scene scene = build({"parameters.dx=1.5", "integrator.end_time=12"}, saturated);
+  // The slide at dx = 1.5 m, 12 s, on the paper's constant base friction (on the scene's
+  // weakening base the slide is still running at 12 s): the point-gradient coupling of the
+  // fluid on bonds went unstable at 11.4 s here (a bond inverted; docs/theory.md 9.1).
+  Scene scene = build({"parameters.dx=1.5", "parameters.mu_residual=mu", "integrator.end_time=12"}, saturated);
   Simulation& sim = *scene.simulation;
   const Model& m = sim.model;
   double peak_kinetic = 0, last_kinetic = 0;
@@ -260,28 +261,16 @@ TEST_CASE("Sainte-Monique saturated: the equilibrated start is geostatic with a 
 TEST_CASE("Sainte-Monique saturated, coarse, brittle: the spread retrogresses in stages beyond two slope heights, "
           "stably") {
   // The saturated variant (no volumetric locking of the bonds: the fluid carries the
-  // undrained bulk modulus on each point's averaged volume change) with the shipped
-  // scene's weakening base and the clay softening to c_r over 3 m of slip, dx = 1.5 m,
+  // undrained bulk modulus on each point's averaged volume change) with its weakening
+  // base and the clay softening to c_r over 3 m of slip, dx = 1.5 m,
   // 18 s (the study's saturated_slip3_dx1.5: stages from 0.9 s to 51.75 m, from 14.2 s to
   // 78.75 m, then two more by 38 s; docs/examples/sainte_monique.md, sixth round). The
   // stages, as the landslide output counts them by default: the scarp's retreats between
   // standstills of 2 s (the time a block of the slope's height takes to fall through it,
   // sqrt(2 H / g) = 1.9 s), each of at least a horizon (landslide_measures.hpp).
-  std::ifstream in(examples / "sainte_monique_saturated.xml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string xml = text.str();
-  const auto edit = [&xml](const std::string& from, const std::string& to) {
-    const auto at = xml.find(from);
-    REQUIRE(at != std::string::npos);
-    xml.replace(at, from.size(), to);
-  };
-  edit("friction=\"${mu}\"/>", "friction=\"${mu}\" residual_friction=\"0.04\" weakening_slip=\"0.3\"/>");
-  edit("softening_modulus=\"${h}\"", "slip_softening_modulus=\"${(cr - c0) / 3}\" band_width=\"${3.015 * dx}\"");
-  testing::Environment env;
-  SceneOptions options;
-  options.overrides = {"parameters.dx=1.5", "integrator.end_time=18", "outputs/output[vtk].at=38"};
-  Scene scene = build_scene_from_text(xml, "sainte_monique_saturated.xml", env.registry, env.plugins, options);
+  // The scene's brittle variant, one override away (its comment).
+  Scene scene = build({"parameters.dx=1.5", "parameters.h_slip=(cr - c0) / 3", "integrator.end_time=18"},
+                      examples / "sainte_monique_saturated.xml");
   const TemporaryDirectory scratch("periporo_slope_spread");
   scene.simulation->run(scratch.path());
   // The scene's own landslide output.
