@@ -198,6 +198,9 @@ const std::vector<Configuration>& configurations() {
        0.2, 50, 2.5, 1, true},
       {"saturated_variable_slip3_dx0.5", "saturated_variable_slip3 at dx = 0.5 m", {"parameters.dx=0.5"}, 0, 3.0, 0.2,
        50, 2.5, 1, true},
+      // The stages of the brittle, variable run over other realisations of the clay.
+      {"saturated_variable_slip3_seed2", "saturated_variable_slip3, seed 2", {}, 0, 3.0, 0.2, 50, 2.5, 2, true},
+      {"saturated_variable_slip3_seed3", "saturated_variable_slip3, seed 3", {}, 0, 3.0, 0.2, 50, 2.5, 3, true},
       {"variable_theta10_dx1.5", "variable with theta 10 m x 2.5 m, at dx = 1.5 m", {"parameters.dx=1.5"}, 0, 0, 0.2,
        10, 2.5},
   };

@@ -27,6 +27,7 @@
 
 #include "modules/landslide/landslide_measures.hpp"
 #include "periporo/base/temporary_directory.hpp"
+#include "periporo/constitutive/material_point.hpp"
 #include "landslide_summary.hpp"
 #include "periporo/simulation/model.hpp"
 #include "scene_fixture.hpp"
@@ -283,4 +284,52 @@ TEST_CASE("Sainte-Monique saturated, coarse, brittle: the spread retrogresses in
   REQUIRE(stages.size() >= 2);
   CHECK(stages.front().from < 0);             // the first block fails in front of the crest: at the toe
   CHECK(stages.back().to > 2 * 17.0);         // beyond two slope heights (measured 77.25 m)
+}
+
+TEST_CASE("Sainte-Monique scenes: the clay softens by the paper's h per unit strain at every dx, and to c_r over "
+          "3 m of slip with h_slip set") {
+  // The scenes give the softening per unit slip across a band (h_slip, band; their
+  // comment). A point of each scene's clay in pure shear, log strains (e, -e, 0) as in the
+  // plugin's own test: J = 1, tau = (tau_xx - tau_yy) / 2 on the 45 deg planes, the
+  // plastic engineering shear strain gamma^p = 2 (e - tau / 2G) and, on the Tresca cone,
+  // zeta = gamma^p / sqrt 3 (docs/theory.md 4.3). The paper's law is c = c0 + h zeta
+  // with h = -1 kPa whatever the resolution; the brittle variant's is
+  // c = max(c_r, c0 + (c_r - c0) / 3 m x slip), the slip across a band one horizon wide
+  // (delta = horizon x gamma^p). Both are written here from those definitions.
+  const double c0 = 35e3, cr = 10e3, h = -1e3;
+  struct Case {
+    std::filesystem::path file;
+    std::vector<std::string> overrides;
+    bool brittle;
+  };
+  const auto saturated = examples / "sainte_monique_saturated.xml";
+  for (const Case& k : {Case{scene_file, {}, false}, Case{scene_file, {"parameters.dx=1.5"}, false},
+                        Case{saturated, {"parameters.dx=1.5"}, false},
+                        Case{saturated, {"parameters.dx=1.5", "parameters.h_slip=(cr - c0) / 3"}, true},
+                        Case{scene_file, {"parameters.dx=3", "parameters.h_slip=(cr - c0) / 3"}, true}}) {
+    Scene scene = build(k.overrides, k.file);
+    const Model& m = scene.simulation->model;
+    const MaterialBinding& clay = m.materials.at(0);
+    const double G = clay.moduli.shear;
+    MaterialPoint mp(*clay.model);
+    double worst = 0, softened = 0;
+    for (int n = 1; n <= 2000; ++n) {
+      const double e = 0.4 * n / 2000;
+      mp.mixed_step({false, false, false}, Vec3(e, -e, 0));
+      const Mat3 t = mp.kirchhoff_stress();
+      const double tau = 0.5 * (t(0, 0) - t(1, 1));
+      const double gamma_p = std::max(0.0, 2 * (e - tau / (2 * G)));
+      const double c = k.brittle ? std::max(cr, c0 + (cr - c0) / 3 * m.horizon * gamma_p)
+                                 : c0 + h * gamma_p / std::sqrt(3.0);
+      const double expected = gamma_p < 1e-12 ? std::min(2 * G * e, c0) : c;
+      worst = std::max(worst, std::abs(tau - expected) / c0);
+      softened = c0 - tau;
+    }
+    INFO(k.file.filename().string() << " dx " << m.spacing << (k.brittle ? " brittle" : "") << ": worst error "
+                                    << worst << " c0, softened by " << softened << " Pa at e = 0.4");
+    CHECK(worst < 1e-8);
+    // The paper's softening is small but seen (about 460 Pa at this strain); the brittle
+    // clay reaches c_r.
+    CHECK(softened > (k.brittle ? c0 - cr - 1 : 400.0));
+  }
 }
