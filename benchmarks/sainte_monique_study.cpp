@@ -201,6 +201,8 @@ const std::vector<Configuration>& configurations() {
       // The stages of the brittle, variable run over other realisations of the clay.
       {"saturated_variable_slip3_seed2", "saturated_variable_slip3, seed 2", {}, 0, 3.0, 0.2, 50, 2.5, 2, true},
       {"saturated_variable_slip3_seed3", "saturated_variable_slip3, seed 3", {}, 0, 3.0, 0.2, 50, 2.5, 3, true},
+      // Between the 3 m that gives stages and the 10 m that gives the field's run-out.
+      {"saturated_variable_slip5", "saturated_variable_slip3 with c_r after 5 m of slip", {}, 0, 5.0, 0.2, 50, 2.5, 1, true},
       {"variable_theta10_dx1.5", "variable with theta 10 m x 2.5 m, at dx = 1.5 m", {"parameters.dx=1.5"}, 0, 0, 0.2,
        10, 2.5},
   };
