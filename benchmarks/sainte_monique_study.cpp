@@ -221,6 +221,11 @@ std::vector<Configuration> make_configurations() {
       {"yielding_paper", "yielding, the paper as stated: a constant base friction", {"parameters.mu_residual=mu"}},
       {"bond_failure0.05", "the bond's own volume, bond failure (s_c = 0.05) and contact",
        {"correspondence.volume=bond"}, 0.05},
+      // Bond failure with the shipped volume, which takes the ends' volume only as far as their
+      // families are intact (ninth round, docs/theory.md 3.3a).
+      {"yielding_failure0.05", "yielding, bond failure (s_c = 0.05) and contact", {}, 0.05},
+      {"yielding_failure0.05_dx0.5", "yielding, bond failure (s_c = 0.05) and contact, at dx = 0.5 m",
+       {"parameters.dx=0.5"}, 0.05},
       // (Not named "points_...": a row whose name holds "point" gets the point formulation.)
       {"ends_failure0.05_dx1.5", "the points' volume, bond failure (s_c = 0.05) and contact, at dx = 1.5 m",
        {"parameters.dx=1.5", "correspondence.volume=points"}, 0.05},

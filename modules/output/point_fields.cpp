@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "periporo/base/parallel.hpp"
+#include "periporo/mechanics/bond_failure.hpp"
 
 namespace periporo {
 
@@ -72,6 +73,8 @@ std::vector<PointField> available_point_fields(const Model& model) {
                    }),
       scalar_field("J", "det F",
                    [](const Model& m, Size i) { return m.deformation_gradient[i].determinant(); }),
+      scalar_field("damage", "share of the family's neighbour volume whose bond broke (bond failure; 0: none, 1: all)",
+                   [](const Model& m, Size i) { return damage(m, i); }),
       scalar_field("material_id", "index of the material in <materials>",
                    [](const Model& m, Size i) { return static_cast<double>(m.material_of[i]); }),
       scalar_field("volume", "reference volume (m^3; m^2 per unit thickness in 2D)",
@@ -105,7 +108,7 @@ std::vector<PointField> available_point_fields(const Model& model) {
 std::vector<std::string> core_point_field_names() {
   return {"displacement", "velocity", "acceleration", "force_density", "stress",
           "first_piola_stress", "deformation_gradient", "mean_stress", "deviatoric_stress",
-          "J", "material_id", "volume"};
+          "J", "damage", "material_id", "volume"};
 }
 
 }  // namespace periporo

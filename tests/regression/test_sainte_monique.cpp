@@ -10,6 +10,9 @@
 //   in front of the crest), the crest retreats (the slide reaches more than two slope
 //   heights, 34 m, behind it), the front advances by more than 5 m, and nothing goes
 //   unstable over 6 s;
+// - the coarsest slope with bond failure (s_c = 0.02) and contact on the shipped volume
+//   runs to 5 s (it went unstable at 3.02 s before a pair's volume from its ends was
+//   weighed by their families' intact share);
 // - the coarsest slope (dx = 1.5 m) on a weak base (mu = 0.04, a weak layer at the toe
 //   level): the slide starts at the toe and retrogresses beyond two slope heights
 //   (34 m) within 8 s, stably;
@@ -54,6 +57,7 @@ Scene build(const std::vector<std::string>& overrides, const std::filesystem::pa
 struct SlideHistory {
   SlopeReference ref;
   double early = std::nan(""), later = -1e9, front = 0, end_time = 0;
+  Size broken = 0;  // bond directions broken by the end (with <bond_failure>)
 };
 
 SlideHistory run_slide(const std::vector<std::string>& overrides, const char* scratch_name,
@@ -73,6 +77,7 @@ SlideHistory run_slide(const std::vector<std::string>& overrides, const char* sc
     h.front = run_out(m, h.ref);
   });
   h.end_time = m.time;
+  h.broken = m.broken_bonds;
   return h;
 }
 
@@ -196,6 +201,34 @@ TEST_CASE("Sainte-Monique in 3D, coarse: the slab between smooth side walls slid
   CHECK(h2.later > 2 * 17.0);  // the section does fail (97.5 m)
   CHECK(std::abs(h3.later - h2.later) <= 3.0 + 1e-9);
   CHECK(std::abs(h3.front - h2.front) <= 0.05 * h2.front);
+}
+
+TEST_CASE("Sainte-Monique, coarse, bond failure and contact on the shipped volume: the slide runs on where a "
+          "damaged family's volume made it go unstable") {
+  // The shipped dry scene (volume="yielding") with bond failure at s_c = 0.02 and
+  // short-range contact, dx = 1.5 m. Before a pair took its ends' volume only as far as
+  // their families are intact (docs/theory.md 3.3a), this run stopped at t = 3.02 s with
+  // 6606 bond directions broken: a vertical bond at the base collapsed under the
+  // overburden. To 5 s the slide must run on, stably, with bonds really breaking, and
+  // reach two slope heights behind the crest.
+  std::string xml;
+  {
+    std::ifstream in(scene_file);
+    xml.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::string materials = "  <materials>", contact_end = "  </boundary_conditions>";
+  REQUIRE(xml.find(materials) != std::string::npos);
+  xml.insert(xml.find(materials), "  <bond_failure critical_stretch=\"0.02\"/>\n");
+  xml.insert(xml.find(contact_end), "    <boundary type=\"short_range_contact\" region=\"all\"/>\n");
+  const TemporaryDirectory scratch("periporo_slope_failure_scene");
+  const std::filesystem::path file = scratch.path() / "sainte_monique_failure.xml";
+  std::ofstream(file) << xml;
+  const SlideHistory h = run_slide({"parameters.dx=1.5", "integrator.end_time=5"}, "periporo_slope_failure", file);
+  INFO("retrogression " << h.later << " m, run-out " << h.front << " m, " << h.broken
+                        << " bond directions broken, up to t = " << h.end_time << " s");
+  CHECK(h.end_time == Approx(5));  // no instability stopped the run
+  CHECK(h.broken > 1000);          // the bonds do break
+  CHECK(h.later > 2 * 17.0);
 }
 
 TEST_CASE("Sainte-Monique saturated: the equilibrated start is geostatic with a hydrostatic pore pressure, and the "

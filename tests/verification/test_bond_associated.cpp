@@ -18,6 +18,7 @@
 #include "periporo/checkpoint/checkpoint.hpp"
 #include "periporo/interfaces/integrator.hpp"
 #include "periporo/constitutive/hencky.hpp"
+#include "periporo/mechanics/shape_tensor.hpp"
 #include "periporo/simulation/model.hpp"
 #include "periporo/simulation/re_reference.hpp"
 #include "scene_fixture.hpp"
@@ -439,6 +440,67 @@ TEST_CASE("bond-associated, volume from the ends where the bond yields: the forc
       CHECK(difference <= 1e-12 * size);
     }
   }
+}
+
+TEST_CASE("bond-associated, volume from the ends with bond failure: a pair takes it only as far as its ends' "
+          "families are intact, and the force stays -dW/du") {
+  // Every bond across the plane x = cut broken by hand (bond failure on, at a stretch never
+  // reached): a pair's share must be its material's (the yielding indicator, or 1 for the
+  // points' volume) times 1 - max(d_i, d_j), with d the share of each end's family volume
+  // across the cut, counted here from the reference positions (theory 3.3a).
+  for (int D : {2, 3})
+    for (const char* formulation : {kBondYielding, kBondPoints}) {
+      INFO("D=" << D << ", " << formulation);
+      std::mt19937 rng(5);
+      std::uniform_real_distribution<double> u(0, 1.5);
+      std::vector<double> factors(100000);
+      for (double& f : factors) f = u(rng);
+      testing::Environment env;
+      Scene scene = elastic_block_with_indicator(env, D, formulation, [&](Size q) { return factors[q]; });
+      Model& m = scene.simulation->model;
+      m.bond_failure.critical_stretch = 1e6;
+      const double cut = D == 2 ? 0.41 : 0.26;
+      const auto side = [&](Size i) { return m.reference_position[static_cast<Size>(D) * i] < cut; };
+      for (Size i = 0; i < m.point_count(); ++i)
+        for (Size b = m.bonds.offset[i]; b < m.bonds.offset[i + 1]; ++b)
+          if (side(i) != side(static_cast<Size>(m.bonds.neighbor[b]))) m.bonds.weight[b] = 0.0;
+      std::vector<Size> singular;
+      compute_shape_tensors(m, singular);
+      REQUIRE(singular.empty());
+      m.formulation->bonds_changed(m);
+      deform_randomly(m, 7);
+      std::vector<double> indicator;  // the state the shares are taken from
+      m.integration_point_yielding(indicator);
+      m.compute_internal_force(0.0);
+      const auto intact = [&](Size i) {
+        double across = 0, family = 0;
+        for (Size b = m.bonds.offset[i]; b < m.bonds.offset[i + 1]; ++b) {
+          const Size j = static_cast<Size>(m.bonds.neighbor[b]);
+          family += m.volume[j];
+          if (side(i) != side(j)) across += m.volume[j];
+        }
+        return 1.0 - across / family;
+      };
+      const auto& b = m.bond_integration;
+      REQUIRE(b.volume_share.size() == b.pair_count());
+      double worst = 0;
+      Size reduced = 0;
+      for (Size p = 0; p < b.pair_count(); ++p) {
+        if (side(b.first[p]) != side(b.second[p])) continue;  // broken: it carries nothing
+        double material = formulation == kBondPoints ? 1.0 : 0.0;
+        for (Size q = b.ip_offset[p]; q < b.ip_offset[p + 1]; ++q) material = std::max(material, indicator[q]);
+        const double factor = std::min(intact(b.first[p]), intact(b.second[p]));
+        worst = std::max(worst, std::abs(b.volume_share[p] - material * factor));
+        if (factor < 0.9 && material > 0.5) ++reduced;
+      }
+      INFO(reduced << " pairs near the cut take less than 0.9 of their share; worst share error " << worst);
+      CHECK(reduced > 10);
+      CHECK(worst < 1e-14);
+      const auto [error, scale] = force_against_energy(m);
+      INFO("|L V + dW/du| " << error << " of " << scale);
+      REQUIRE(scale > 0);
+      CHECK(error < 1e-6 * scale);
+    }
 }
 
 TEST_CASE("bond-associated, volume from the ends where the bond yields: an isochoric band narrower than the "

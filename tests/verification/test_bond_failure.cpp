@@ -1,14 +1,17 @@
 // Bond failure by critical stretch: a plane-strain bar pulled at one end breaks once
 // its strain passes s_c, and then carries no load; a bar compressed as far breaks no
-// bond. The bar is pulled slowly (end speed 0.1 m/s on a 1 m bar, far below the wave
+// bond; a point's damage is the share of its family's volume cut off. The bar is pulled slowly (end speed 0.1 m/s on a 1 m bar, far below the wave
 // speed), so its strain is nearly uniform until it breaks.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
+#include "modules/output/point_fields.hpp"
 #include "periporo/base/temporary_directory.hpp"
 #include "periporo/checkpoint/checkpoint.hpp"
 #include "periporo/interfaces/integrator.hpp"
+#include "periporo/mechanics/bond_failure.hpp"
 #include "periporo/simulation/model.hpp"
 #include "scene_fixture.hpp"
 
@@ -128,4 +131,48 @@ TEST_CASE("broken bonds survive a checkpoint and restart") {
   CHECK(r.bond_integration.weight == m.bond_integration.weight);
   CHECK(r.bond_integration.piola_stress == m.bond_integration.piola_stress);
   }
+}
+
+TEST_CASE("damage is the share of a family's neighbour volume cut off by broken bonds") {
+  // Break every bond across the line x = 0.52 of a jittered block by hand: a point's
+  // damage must then be the volume of its neighbours on the other side over that of its
+  // whole family, counted here from the reference positions (not from the weights), and
+  // the output field "damage" must be that number.
+  testing::Environment env;
+  Scene scene = env.build(testing::block_scene(2, {{"upper", "1 0.6"}, {"jitter", "0.3"}}));
+  Model& m = scene.simulation->model;
+  // Unequal volumes (damage reads nothing else of them), so that the share is a share of
+  // volume and not of the number of bonds.
+  for (Size i = 0; i < m.point_count(); ++i) m.volume[i] *= 1.0 + 0.5 * std::sin(3.0 * static_cast<double>(i));
+  const double cut = 0.52;
+  const auto side = [&](Size i) { return m.reference_position[2 * i] < cut; };
+  for (Size i = 0; i < m.point_count(); ++i)
+    for (Size b = m.bonds.offset[i]; b < m.bonds.offset[i + 1]; ++b)
+      if (side(i) != side(static_cast<Size>(m.bonds.neighbor[b]))) m.bonds.weight[b] = 0.0;
+  std::vector<double> field;
+  for (const auto& f : available_point_fields(m))
+    if (f.name == "damage") f.fill(m, field);
+  REQUIRE(field.size() == m.point_count());
+  double worst = 0, largest = 0;
+  Size intact = 0;
+  for (Size i = 0; i < m.point_count(); ++i) {
+    double across = 0, family = 0;
+    for (Size b = m.bonds.offset[i]; b < m.bonds.offset[i + 1]; ++b) {
+      const Size j = static_cast<Size>(m.bonds.neighbor[b]);
+      family += m.volume[j];
+      if (side(i) != side(j)) across += m.volume[j];
+    }
+    const double expected = across / family;
+    worst = std::max({worst, std::abs(damage(m, i) - expected), std::abs(field[i] - expected)});
+    largest = std::max(largest, expected);
+    if (std::abs(m.reference_position[2 * i] - cut) > m.horizon) {
+      CHECK(damage(m, i) == 0.0);  // beyond a horizon from the cut no bond crosses it
+      ++intact;
+    }
+  }
+  INFO("largest damage " << largest << ", worst error " << worst << ", " << intact << " points a horizon away");
+  CHECK(largest > 0.3);  // the points on the cut lose nearly half their family
+  CHECK(largest < 0.6);
+  CHECK(worst < 1e-14);
+  CHECK(intact > 0);
 }

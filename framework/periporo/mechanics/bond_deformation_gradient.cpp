@@ -7,6 +7,7 @@
 
 #include "periporo/base/error.hpp"
 #include "periporo/base/parallel.hpp"
+#include "periporo/mechanics/bond_failure.hpp"
 #include "periporo/simulation/model.hpp"
 
 namespace periporo {
@@ -27,7 +28,7 @@ BondKinematics<D> bond_kinematics(const Model& m, Size p) {
 double volume_share(const BondIntegration& b, Size p, BondVolume volume) {
   switch (volume) {
     case BondVolume::bond: return 0.0;
-    case BondVolume::points: return 1.0;
+    case BondVolume::points: return b.volume_share.empty() ? 1.0 : b.volume_share[p];
     case BondVolume::yielding: return b.volume_share[p];
   }
   return 0.0;
@@ -94,21 +95,45 @@ void report_inverted_bond(const Model& m, Size p, double J, const char* over) {
   throw RunError(msg.str());
 }
 
-// a_p = the largest indicator of the pair's integration points (one per material).
-void update_volume_shares(Model& m) {
+// a_p = 1 (points) or the largest indicator of the pair's integration points (one per
+// material; yielding), times
+// the intact share 1 - max(d_i, d_j) of its ends' families when bonds can break (theory
+// 3.3a). The ends' volume det Fbar is a fit over their families; a family that lost bonds
+// is fitted on one side only, and its det is no longer the clay's volume (in the
+// Sainte-Monique slope at dx = 1.5 the damaged points' mean stress reached -7.7 and
+// +1.2 MPa against 0.3 MPa of overburden, and the run went unstable). Without bond
+// failure every family is whole and the factor is 1.
+void update_volume_shares(Model& m, BondVolume volume) {
   auto& b = m.bond_integration;
   std::vector<double> indicator;  // (one allocation per step: small beside the step)
-  m.integration_point_yielding(indicator);
+  if (volume == BondVolume::yielding) m.integration_point_yielding(indicator);
+  else indicator.assign(b.size(), 1.0);
+  std::vector<double> intact;
+  if (m.bond_failure.critical_stretch > 0) {
+    intact.resize(m.point_count());
+    parallel_for_chunks(m.point_count(), [&](Size begin, Size end) {
+      for (Size i = begin; i < end; ++i) intact[i] = 1.0 - damage(m, i);
+    });
+  }
   b.volume_share.assign(b.pair_count(), 0.0);
   parallel_for_chunks(b.pair_count(), [&](Size begin, Size end) {
-    for (Size p = begin; p < end; ++p)
+    for (Size p = begin; p < end; ++p) {
       for (Size q = b.ip_offset[p]; q < b.ip_offset[p + 1]; ++q)
         b.volume_share[p] = std::max(b.volume_share[p], indicator[q]);
+      if (!intact.empty()) b.volume_share[p] *= std::min(intact[b.first[p]], intact[b.second[p]]);
+    }
   });
 }
 
+// Whether the pairs carry shares a_p: with volume="yielding", and with "points" once bonds
+// can break (3.6b).
+bool has_volume_shares(const Model& m, BondVolume volume) {
+  if (volume == BondVolume::yielding) return true;
+  return volume == BondVolume::points && m.bond_failure.critical_stretch > 0;
+}
+
 void compute_bond_deformation_gradients(Model& m, BondVolume volume) {
-  if (volume == BondVolume::yielding) update_volume_shares(m);
+  if (has_volume_shares(m, volume)) update_volume_shares(m, volume);
   m.dimension == 2 ? gradients<2>(m, volume) : gradients<3>(m, volume);
 }
 

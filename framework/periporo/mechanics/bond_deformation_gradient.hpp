@@ -10,6 +10,8 @@
 // With BondVolume::yielding only the share a_p of it, where the bond's material flows
 // (the bond correction's volume change locks only plastic, isochoric flow; 3.3):
 // F*_b = (det Fbar / det F_b)^(a_p/D) F_b, a_p = BondIntegration::volume_share.
+// With bond failure both take the ends' volume only as far as their families are intact:
+// a_p carries the factor 1 - max(d_i, d_j), d the damage (theory 3.3a).
 #pragma once
 
 #include "periporo/base/types.hpp"
@@ -31,7 +33,8 @@ struct BondKinematics {
 template <int D>
 BondKinematics<D> bond_kinematics(const Model& m, Size pair);
 
-// a_p: 0 for BondVolume::bond, 1 for points, volume_share[p] for yielding.
+// a_p: 0 for BondVolume::bond, 1 for points (volume_share[p] with bond failure),
+// volume_share[p] for yielding.
 double volume_share(const BondIntegration& b, Size pair, BondVolume volume);
 
 // Writes the integration points' F (3x3, F33 = 1 in plane strain) from the point F

@@ -103,6 +103,16 @@ Size break_stretched_bonds(Model& m) {
   return broken.here;
 }
 
+double damage(const Model& m, Size i) {
+  double family = 0, broken = 0;
+  for (Size b = m.bonds.offset[i]; b < m.bonds.offset[i + 1]; ++b) {
+    const double v = m.volume[static_cast<Size>(m.bonds.neighbor[b])];
+    family += v;
+    if (m.bonds.weight[b] == 0.0) broken += v;
+  }
+  return family > 0 ? broken / family : 0.0;
+}
+
 void mark_detached_points(Model& m) {
   m.detached.assign(m.point_count(), 0);
   const auto detach_flag = [&](Size i) {

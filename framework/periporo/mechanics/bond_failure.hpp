@@ -21,6 +21,13 @@ class Model;
 // points that lost bonds are recomputed.
 Size break_stretched_bonds(Model& m);
 
+// Peridynamic damage of point i: the share of its family's neighbour volume whose bond
+// broke, sum of V_j over broken bonds / sum of V_j over the family (0: no bond broke,
+// 1: every bond broke; 0 for a point without neighbours). Broken bonds stay in the
+// family with weight 0; a family never holds a bond of weight 0 that did not break
+// (discretization/bond_families.cpp drops them).
+double damage(const Model& m, Size i);
+
 // After a restart: model.detached from the bond weights (a point with no intact bond),
 // judged by the owners (collective on several ranks).
 void mark_detached_points(Model& m);
