@@ -69,10 +69,9 @@
     band instead, to c_r over a slip of S metres whatever the resolution, is
     set "parameters.h_slip=(cr - c0) / S" (the docs page runs S = 3 and 10 m);
   - no bond failure and no contact by default: the runs with both are in the docs page
-    (add <bond_failure critical_stretch=".."/> and a short_range_contact boundary); on
-    this formulation they stop unstable, at s_c = 0.02 to 0.5, where the sliding clay
-    is sheared and then compressed (eighth round); with set correspondence.volume=bond
-    they run to the end.
+    (add <bond_failure critical_stretch=".."/> and a short_range_contact boundary;
+    ninth round). They run to the end, further back (157 m at s_c = 0.05), with no
+    horsts and one stage.
 -->
 <periporo dimension="2" title="paper example 2: Sainte-Monique retrogressive slope failure">
   <parameters dx="0.75" H="17" angle="24" plateau="335" erosion="3" below_toe="0" front="60"

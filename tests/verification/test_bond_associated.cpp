@@ -442,12 +442,33 @@ TEST_CASE("bond-associated, volume from the ends where the bond yields: the forc
   }
 }
 
+namespace {
+
+// Bond failure on (at a stretch never reached) and every bond across the plane x = cut
+// broken by hand, then the random deformation of deform_randomly(m, 7).
+void cut_by_hand(Model& m, double cut) {
+  m.bond_failure.critical_stretch = 1e6;
+  const Size D = static_cast<Size>(m.dimension);
+  const auto side = [&](Size i) { return m.reference_position[D * i] < cut; };
+  for (Size i = 0; i < m.point_count(); ++i)
+    for (Size b = m.bonds.offset[i]; b < m.bonds.offset[i + 1]; ++b)
+      if (side(i) != side(static_cast<Size>(m.bonds.neighbor[b]))) m.bonds.weight[b] = 0.0;
+  std::vector<Size> singular;
+  compute_shape_tensors(m, singular);
+  REQUIRE(singular.empty());
+  m.formulation->bonds_changed(m);
+  deform_randomly(m, 7);
+}
+
+}  // namespace
+
 TEST_CASE("bond-associated, volume from the ends with bond failure: a pair takes it only as far as its ends' "
           "families are intact, and the force stays -dW/du") {
   // Every bond across the plane x = cut broken by hand (bond failure on, at a stretch never
   // reached): a pair's share must be its material's (the yielding indicator, or 1 for the
   // points' volume) times 1 - max(d_i, d_j), with d the share of each end's family volume
-  // across the cut, counted here from the reference positions (theory 3.3a).
+  // across the cut, counted here from the reference positions (theory 3.3a). And the
+  // points' volume with that factor is volume="yielding" where every bond flows.
   for (int D : {2, 3})
     for (const char* formulation : {kBondYielding, kBondPoints}) {
       INFO("D=" << D << ", " << formulation);
@@ -458,17 +479,9 @@ TEST_CASE("bond-associated, volume from the ends with bond failure: a pair takes
       testing::Environment env;
       Scene scene = elastic_block_with_indicator(env, D, formulation, [&](Size q) { return factors[q]; });
       Model& m = scene.simulation->model;
-      m.bond_failure.critical_stretch = 1e6;
       const double cut = D == 2 ? 0.41 : 0.26;
       const auto side = [&](Size i) { return m.reference_position[static_cast<Size>(D) * i] < cut; };
-      for (Size i = 0; i < m.point_count(); ++i)
-        for (Size b = m.bonds.offset[i]; b < m.bonds.offset[i + 1]; ++b)
-          if (side(i) != side(static_cast<Size>(m.bonds.neighbor[b]))) m.bonds.weight[b] = 0.0;
-      std::vector<Size> singular;
-      compute_shape_tensors(m, singular);
-      REQUIRE(singular.empty());
-      m.formulation->bonds_changed(m);
-      deform_randomly(m, 7);
+      cut_by_hand(m, cut);
       std::vector<double> indicator;  // the state the shares are taken from
       m.integration_point_yielding(indicator);
       m.compute_internal_force(0.0);
@@ -501,6 +514,30 @@ TEST_CASE("bond-associated, volume from the ends with bond failure: a pair takes
       REQUIRE(scale > 0);
       CHECK(error < 1e-6 * scale);
     }
+  // The points' volume takes the same factor: it is volume="yielding" where everything flows.
+  for (int D : {2, 3}) {
+    std::vector<double> displacement;  // the first one's random deformation, for both
+    const auto force_of = [&](const char* formulation) {
+      testing::Environment env;
+      Scene s = elastic_block_with_indicator(env, D, formulation, [](Size) { return 2.0; });
+      Model& m = s.simulation->model;
+      cut_by_hand(m, D == 2 ? 0.41 : 0.26);
+      if (displacement.empty()) displacement = m.displacement;
+      m.displacement = displacement;
+      m.update_positions();
+      m.compute_internal_force(0.0);
+      return m.force_density;
+    };
+    const std::vector<double> points = force_of(kBondPoints), flowing = force_of(kBondYielding);
+    double difference = 0, size = 0;
+    for (Size k = 0; k < points.size(); ++k) {
+      difference = std::max(difference, std::abs(points[k] - flowing[k]));
+      size = std::max(size, std::abs(flowing[k]));
+    }
+    INFO("D=" << D << ": |L(points) - L(yielding, all flowing)| " << difference << " of " << size);
+    REQUIRE(size > 0);
+    CHECK(difference <= 1e-12 * size);
+  }
 }
 
 TEST_CASE("bond-associated, volume from the ends where the bond yields: an isochoric band narrower than the "
