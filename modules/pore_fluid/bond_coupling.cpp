@@ -42,12 +42,15 @@ void fluid_volume_change(const Model& m, std::vector<double>& ln_j_change, std::
     return;
   }
   const auto& b = m.bond_integration;
-  // ln(J_b / J_b,previous) once per pair (its integration points share the bond's F).
+  // ln(J_b / J_b,previous) once per pair (its integration points share the bond's F), at
+  // the step's share: less the part that a change of share alone made (theory 9.1).
   scratch.resize(b.pair_count());
+  const bool tracked = !b.share_volume_change.empty();
   parallel_for_chunks(b.pair_count(), [&](Size begin, Size end) {
     for (Size p = begin; p < end; ++p) {
       const Size q = b.ip_offset[p];
       scratch[p] = std::log(b.deformation_gradient[q].determinant() / b.previous_deformation_gradient[q].determinant());
+      if (tracked) scratch[p] -= b.share_volume_change[p];
     }
   });
   parallel_for_chunks(n, [&](Size begin, Size end) {

@@ -12,6 +12,7 @@
 #include "periporo/base/error.hpp"
 #include "periporo/base/parallel.hpp"
 #include "periporo/distributed/communicator.hpp"
+#include "periporo/mechanics/bond_deformation_gradient.hpp"
 #include "periporo/simulation/model.hpp"
 #include "periporo/simulation/setup_context.hpp"
 
@@ -145,15 +146,13 @@ void PoreFluid::prepare(Model& m) {
     throw InputError(parameters_.where(), "the pore fluid does not work with <correspondence weights=\"consistent\">: "
                                           "its bond pressures would not be exact for a uniform pore pressure "
                                           "(docs/theory.md 9.1); use the default weights");
-  // The fluid's content follows ln J_q of the bonds' F (bond_coupling.hpp). With
-  // volume="yielding" ln J_q also changes when a share changes at a fixed configuration,
-  // by (a_new - a_old)(ln Jbar - ln J_b): the fluid would be pumped without motion, by
-  // work the solid never does (measured: the saturated Sainte-Monique slope went unstable
-  // at 1.4 s at dx 0.75 and 6.3 s at 1.5, and the variable clay's start did not settle).
-  if (m.formulation && m.formulation->volume_depends_on_material_state())
-    throw InputError(parameters_.where(), "the pore fluid does not work with <correspondence volume=\"yielding\">: "
-                                          "a change of a bond's share would change the fluid content without "
-                                          "motion (docs/theory.md 9.1); use volume=\"bond\" or \"points\"");
+  // The fluid's content follows ln J_q of the bonds' F (bond_coupling.hpp). Where a
+  // share of the volume from the ends can change (volume="yielding"; "points" with bond
+  // failure), ln J_q also changes at a fixed configuration, by (a_new - a_old)(ln Jbar -
+  // ln J_b), which the solid's force, exact at frozen shares, does no work on. The fluid
+  // takes only the change at the step's share (theory 9.1): without that it was pumped
+  // without motion (the saturated Sainte-Monique slope went unstable at 1.4 s at dx 0.75).
+  if (m.formulation && m.formulation->volume_share_varies(m)) track_share_volume_changes(m.bond_integration);
   faces_.clear();
   for (const auto& bc : m.boundaries)
     if (const auto* face = dynamic_cast<const MirrorFace*>(bc.get())) faces_.push_back(face);

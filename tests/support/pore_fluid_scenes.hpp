@@ -1,7 +1,8 @@
 // Scenes with the pore_fluid plugin for tests and studies: a block of one elastic
 // material with <fields><field type="pore_fluid" {field}/></fields>. Placeholders as in
-// block_scene (scene_fixture.hpp), plus {field} (the field's attributes) and {extra}
-// (regions, conditions, outputs).
+// block_scene (scene_fixture.hpp), plus {field} (the field's attributes), {extra}
+// (regions, conditions, outputs), {plugin} (the material's plugin, default elastic) and
+// {material_extra} (more attributes of the material).
 #pragma once
 
 #include <cmath>
@@ -38,17 +39,18 @@ inline std::string fluid_block_scene(int dimension, const std::map<std::string, 
       {"bulk", "1e7"}, {"shear", "6e6"}, {"density", "2000"}, {"stabilization", "0.5"},
       {"lower", dimension == 2 ? "0 0" : "0 0 0"}, {"upper", dimension == 2 ? "1 1" : "1 1 1"},
       {"end_time", "0"}, {"time_step", "auto"}, {"damping", "damping=\"none\""}, {"formulation", ""},
-      {"field", "permeability=\"1e-12\" biot_modulus=\"1e8\""}, {"extra", ""}};
+      {"field", "permeability=\"1e-12\" biot_modulus=\"1e8\""}, {"extra", ""}, {"plugin", "elastic"},
+      {"material_extra", ""}};
   for (const auto& [key, value] : values) v[key] = value;
   const std::string formulation = v["formulation"].empty() ? "  <stabilization coefficient=\"{stabilization}\"/>\n"
                                                             : "  <correspondence type=\"{formulation}\"/>\n";
   const std::string text =
       "<periporo dimension=\"" + std::to_string(dimension) + "\">\n"
-      "  <plugins><plugin name=\"elastic\"/><plugin name=\"pore_fluid\"/></plugins>\n"
+      "  <plugins><plugin name=\"{plugin}\"/><plugin name=\"pore_fluid\"/></plugins>\n"
       "  <discretization spacing=\"{spacing}\" horizon_ratio=\"{ratio}\" partial_volume=\"linear\" jitter=\"{jitter}\"/>\n"
       "  <influence type=\"constant\"/>\n" + formulation +
       "  <materials><material name=\"soil\" type=\"{material}\" density=\"{density}\" "
-      "bulk_modulus=\"{bulk}\" shear_modulus=\"{shear}\"/></materials>\n"
+      "bulk_modulus=\"{bulk}\" shear_modulus=\"{shear}\" {material_extra}/></materials>\n"
       "  <bodies><body material=\"soil\"><box lower=\"{lower}\" upper=\"{upper}\"/></body></bodies>\n"
       "  <fields><field type=\"pore_fluid\" {field}/></fields>\n"
       "  <integrator type=\"explicit_newmark\" {damping} time_step=\"{time_step}\" end_time=\"{end_time}\"/>\n"

@@ -384,8 +384,6 @@ TEST_CASE("bad pore fluid input is refused with the element and the reason") {
           "kozeny_carman needs the initial porosity");
   refused(fluid_block_scene(2, {{"formulation", "bond_associated\" weights=\"consistent"}, {"upper", "3 3"}, {"jitter", "0.3"}}),
           "does not work with <correspondence weights=\"consistent\">");
-  refused(fluid_block_scene(2, {{"formulation", "bond_associated\" volume=\"yielding"}}),
-          "does not work with <correspondence volume=\"yielding\">");
   refused(fluid_block_scene(2, {{"field", "permeability=\"1e-12\" biot_modulus=\"1e8\" initial_pressure=\"1e4 * q\""}}),
           "initial_pressure");
   // A reflected drained face that is not midway between two rows of points.

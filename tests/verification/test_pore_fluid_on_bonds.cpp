@@ -13,11 +13,17 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <random>
 
+#include "periporo/base/temporary_directory.hpp"
+#include "periporo/checkpoint/checkpoint.hpp"
 #include "periporo/interfaces/integrator.hpp"
 #include "periporo/simulation/model.hpp"
+#include "periporo/simulation/re_reference.hpp"
 #include "periporo/simulation/simulation.hpp"
+#include "periporo/simulation/step_snapshot.hpp"
 #include "pore_fluid_scenes.hpp"
 #include "scene_fixture.hpp"
 
@@ -122,4 +128,140 @@ TEST_CASE("with flow on bonds, a closed body keeps sum V p / M + alpha sum_q c_q
   const double round_off = 200 * 2.2e-16 * (scale + 0.9 * volume);
   INFO("content change " << worst << ", round-off bound " << round_off);
   CHECK(worst < round_off);
+}
+
+namespace {
+
+// volume="yielding" with a material that reports a yielding indicator but stays elastic:
+// Drucker-Prager with c0 = 1e12 Pa (plane strain, phi = psi = 0), whose integration
+// points carry zeta = factor(q) zeta_y, so that the share of pair p is min(1, factor).
+constexpr Size kZeta = 6;  // Drucker-Prager's state: b^e (6), then zeta
+constexpr double kShear = 6e6;
+
+std::string yielding_fluid_scene(const std::string& field, const std::string& extra = "") {
+  return fluid_block_scene(
+      2, {{"formulation", "bond_associated\" volume=\"yielding"}, {"plugin", "drucker_prager"},
+          {"material", "drucker_prager"}, {"shear", "6e6"}, {"jitter", "0.3"},
+          {"material_extra", "cohesion=\"1e12\" friction_angle=\"0\" dilation_angle=\"0\" "
+                             "matching=\"plane_strain_associated\""},
+          {"field", field}, {"extra", extra}});
+}
+
+void set_indicators(Model& m, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1.5);  // a third of the bonds flow fully
+  auto& mat = m.materials[0];
+  for (Size q = 0; q < mat.integration_points.size(); ++q) mat.state[q * mat.state_stride + kZeta] = u(rng) * 1e12 / kShear;
+}
+
+}  // namespace
+
+TEST_CASE("on bonds with volume=\"yielding\", a change of share at a fixed configuration moves no fluid, and the last step's shares are state") {
+  // No flow. One step from the reference to a random deformation, then new shares and a
+  // second step at the same positions: the bonds' ln J_q move by (a_new - a_old) times
+  // ln(det Fbar / det F_b), which no motion made and the solid's force (exact at frozen
+  // shares) does no work on, so the pressure must stay. Taken in full, the fluid would be
+  // pumped by alpha M times their share-weighted mean (theory 9.1).
+  testing::Environment env;
+  Scene scene = env.build(yielding_fluid_scene("permeability=\"0\" biot_modulus=\"4.5e8\""));
+  Model& m = scene.simulation->model;
+  set_indicators(m, 3);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (Size k = 0; k < m.displacement.size(); ++k)
+    m.displacement[k] = 0.03 * m.reference_position[k] * (k % 2 ? -0.5 : 1.0) + 0.02 * m.spacing * u(rng);
+  m.update_positions();
+  m.compute_internal_force(1e-4);
+  const std::vector<double> moved = pressure(m);
+  set_indicators(m, 11);
+  m.compute_internal_force(1e-4);
+  const auto& b = m.bond_integration;
+  double largest = 0, change = 0, solid_volume_change = 0;
+  for (Size i = 0; i < m.point_count(); ++i) {
+    largest = std::max(largest, std::abs(moved[i]));
+    change = std::max(change, std::abs(pressure(m)[i] - moved[i]));
+  }
+  for (Size q = 0; q < b.size(); ++q)
+    solid_volume_change = std::max(
+        solid_volume_change, std::abs(std::log(b.deformation_gradient[q].determinant() / b.previous_deformation_gradient[q].determinant())));
+  INFO("largest |p| after the motion " << largest << " Pa; change at rest " << change
+                                       << " Pa; largest change of a bond's ln J " << solid_volume_change);
+  REQUIRE(largest > 1e4);
+  REQUIRE(solid_volume_change > 1e-3);  // the shares did move the bonds' volume
+  CHECK(change < 1e-9 * largest);
+
+  // The shares and ln(Jbar / J_b) of the last step are state: a failed step that is undone
+  // (StepSnapshot) gives them back, and re-referencing (F = 1) zeroes ln(Jbar / J_b).
+  StepSnapshot snapshot;
+  snapshot.save(m);
+  const std::vector<double> shares = b.volume_share, mismatch = b.volume_mismatch;
+  REQUIRE(std::any_of(mismatch.begin(), mismatch.end(), [](double v) { return std::abs(v) > 1e-3; }));
+  set_indicators(m, 13);
+  m.compute_internal_force(1e-4);
+  REQUIRE(b.volume_share != shares);
+  snapshot.restore(m);
+  CHECK(b.volume_share == shares);
+  CHECK(b.volume_mismatch == mismatch);
+  re_reference(m);
+  CHECK(std::all_of(b.volume_mismatch.begin(), b.volume_mismatch.end(), [](double v) { return v == 0.0; }));
+}
+
+TEST_CASE("undrained on bonds with volume=\"yielding\" at fixed shares, a free block keeps its energy") {
+  // The energy test above, with every share of the volume from the ends between 0 and 1
+  // and held (the material stays elastic): the pressure's part of the stress flows into
+  // both the bond's and the ends' gradients, and the fluid must receive its work.
+  const double K = 1e7, G = kShear, M = 4.5e8;
+  testing::Environment env;
+  Scene scene = env.build(yielding_fluid_scene(
+      "permeability=\"0\" biot_modulus=\"4.5e8\"",
+      "<initial_velocity vx=\"0.02 * cos(31.4159265 * x) * cos(31.4159265 * y) + 0.02 * sin(3 * y)\" "
+      "vy=\"0.02 * cos(31.4159265 * x) * cos(31.4159265 * y) - 0.02 * sin(2 * x)\"/>\n"));
+  Simulation& sim = *scene.simulation;
+  Model& m = sim.model;
+  set_indicators(m, 5);
+  for (const auto& [dof, v] : sim.initial_velocity) m.velocity[dof] = v;
+  sim.integrator->initialize(m);
+  const auto& shares = m.bond_integration.volume_share;
+  REQUIRE(std::count_if(shares.begin(), shares.end(), [](double a) { return a > 0.05 && a < 0.95; }) > 100);
+  const Energies start = energies(m, K, G, M);
+  double worst = 0, largest_fluid = 0;
+  for (int n = 0; n < 3000; ++n) {
+    sim.integrator->step(m, sim.time_step);
+    const Energies now = energies(m, K, G, M);
+    worst = std::max(worst, std::abs(now.total() - start.total()) / start.total());
+    largest_fluid = std::max(largest_fluid, now.fluid / start.total());
+  }
+  INFO("largest energy change " << worst << " of the initial energy; the fluid held up to " << largest_fluid);
+  CHECK(largest_fluid > 0.01);
+  CHECK(worst < 0.01);  // the same bound as with the bond's own volume
+}
+
+TEST_CASE("on bonds with volume=\"yielding\" and the pore fluid, a restart continues bit for bit after the shares change") {
+  const std::string xml = yielding_fluid_scene(
+      "permeability=\"1e-9\" biot_modulus=\"4.5e8\"",
+      "<initial_velocity vx=\"0.5 * sin(5 * y)\" vy=\"0.4 * cos(4 * x) * x\"/>\n");
+  testing::Environment env;
+  Scene first = env.build(xml);
+  Model& m = first.simulation->model;
+  set_indicators(m, 5);
+  for (const auto& [dof, v] : first.simulation->initial_velocity) m.velocity[dof] = v;
+  first.simulation->integrator->initialize(m);
+  const double dt = first.simulation->time_step;
+  for (int n = 0; n < 20; ++n) first.simulation->integrator->step(m, dt);
+  const TemporaryDirectory scratch("periporo_fluid_yielding_restart");
+  write_checkpoint(*first.simulation, xml, scratch.path() / "checkpoint.h5");
+  Scene second = env.build(xml);
+  Model& r = second.simulation->model;
+  restore_checkpoint(*second.simulation, scratch.path() / "checkpoint.h5");
+  // New shares in both (the state the next step takes them from): the restart must know
+  // the last step's shares and ln(Jbar / J_b) to take the fluid's change at the new share.
+  set_indicators(m, 9);
+  set_indicators(r, 9);
+  for (int n = 0; n < 10; ++n) {
+    first.simulation->integrator->step(m, dt);
+    second.simulation->integrator->step(r, dt);
+  }
+  CHECK(pressure(r) == pressure(m));
+  CHECK(r.displacement == m.displacement);
+  CHECK(r.bond_integration.volume_share == m.bond_integration.volume_share);
 }

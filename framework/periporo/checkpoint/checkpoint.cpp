@@ -151,6 +151,12 @@ void for_each_array(Model& m, Visit&& visit) {
     }
     // Consistent weights (theory 3.7) belong to the reference they were computed on.
     if (!b.pair_factor.empty()) visit("bond_weight_factor", b.pair_factor.data(), b.pair_factor.size(), Entity::pair, 0);
+    // The shares and ln(Jbar / J_b) of the last step, where a coupled field tracks the
+    // change of share (theory 9.1).
+    if (!b.volume_mismatch.empty()) {
+      visit("bond_volume_share", b.volume_share.data(), b.volume_share.size(), Entity::pair, 0);
+      visit("bond_volume_mismatch", b.volume_mismatch.data(), b.volume_mismatch.size(), Entity::pair, 0);
+    }
   }
   for (std::size_t k = 0; k < m.materials.size(); ++k)
     visit("material_state_" + std::to_string(k), m.materials[k].state.data(), m.materials[k].state.size(),
@@ -206,6 +212,9 @@ void describe_datasets(hid_t file, const Model& m) {
   describe(file, "bond_deformation_gradient", bonds, "-", "F of each bond (bond-associated formulation)");
   describe(file, "previous_bond_deformation_gradient", bonds, "-", "bond F of the previous step");
   describe(file, "bond_piola_stress", bonds, "Pa", "bond first Piola-Kirchhoff stress");
+  describe(file, "bond_volume_share", "pairs (undirected bonds)", "-",
+           "a_p, the share of the pair's volume change taken from its ends at the last step");
+  describe(file, "bond_volume_mismatch", "pairs (undirected bonds)", "-", "ln(det Fbar / det F_b) at the last step");
   describe(file, "bond_weight", "directed bonds (in the order of the neighbour lists)", "m^" + D,
            "omega beta V_j of each bond (0: broken)");
   describe(file, "family_size", "points", "-", "number of bonds in each point's family (a whole number)");

@@ -43,6 +43,14 @@ struct BondIntegration {
   // a_p in [0, 1]: the share of the pair's volume change taken from its ends (theory 3.6a);
   // volume="yielding" only (theory 3.3a), set from the state at the start of each step.
   std::vector<double> volume_share;
+  // With volume="yielding" and a coupled field that follows the bonds' volume (the pore
+  // fluid, theory 9.1), per pair: ln(det Fbar / det F_b) of the current F_q, and the part
+  // of ln J_q's change over the last step that the change of share alone made at fixed
+  // motion, (a_p - a_p,previous) times the previous ln(det Fbar / det F_b). Empty unless
+  // track_share_volume_changes() sized them; volume_share and volume_mismatch are then
+  // part of the state (step snapshot, checkpoint).
+  std::vector<double> volume_mismatch;
+  std::vector<double> share_volume_change;
   unsigned long kinematics_count = 0;  // times F and previous F were swapped (StepSnapshot)
   // -- per point --
   std::vector<double> family_volume;  // n_i = sum_j w_ij

@@ -17,9 +17,12 @@ class CorrespondenceFormulation {
   virtual bool on_bonds() const = 0;
   // Whether <stabilization> applies (the point formulation's zero-energy-mode penalty).
   virtual bool uses_stabilization() const = 0;
-  // Whether the volume change J at an integration point also depends on the material's
-  // state, not on the configuration alone (bond-associated volume="yielding").
-  virtual bool volume_depends_on_material_state() const { return false; }
+  // Whether the share of an integration point's volume change that is taken from the
+  // ends' gradients can change during a run, at fixed motion: bond-associated
+  // volume="yielding" (it follows the material's state) and volume="points" with bond
+  // failure (it follows the ends' damage). A coupled field that follows the volume must
+  // then take the change at the step's share (theory 9.1).
+  virtual bool volume_share_varies(const Model& /*m*/) const { return false; }
 
   // After the bonds, the shape tensors and the materials' points exist: builds the
   // integration points (Model::materials[k].integration_points).

@@ -46,7 +46,7 @@ ParameterSchema BondAssociatedCorrespondence::schema() {
            "F (det Fbar) with only the isochoric part from the bond (selective variant, for nearly "
            "incompressible or non-dilatant plastic flow; docs/theory.md 3.3); yielding, from the bond where "
            "its material is elastic and from the ends where it flows, by the material's yielding indicator "
-           "(docs/theory.md 3.3a; not with the pore fluid).")
+           "(docs/theory.md 3.3a).")
       .default_value("bond");
   s.choice("weights", {"shares", "consistent"},
            "The bonds' integration weights c_b: shares, the ends' shares V_i w_ij / n_i + V_j w_ji / n_j "
@@ -112,6 +112,10 @@ void BondAssociatedCorrespondence::reference_changed(Model& m) const {
 void BondAssociatedCorrespondence::bonds_changed(Model& m) const {
   compute_bond_weights(m.bond_integration, m.bonds, m.volume);
   make_sub_families(m);
+}
+
+bool BondAssociatedCorrespondence::volume_share_varies(const Model& m) const {
+  return gradient_ == Gradient::breitzman_dayal && has_volume_shares(m, volume_);
 }
 
 void BondAssociatedCorrespondence::compute_kinematics(Model& m) const {

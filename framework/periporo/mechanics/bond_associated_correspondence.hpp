@@ -27,7 +27,7 @@ class BondAssociatedCorrespondence : public CorrespondenceFormulation {
 
   bool on_bonds() const override { return true; }
   bool uses_stabilization() const override { return false; }
-  bool volume_depends_on_material_state() const override { return volume_ == BondVolume::yielding; }
+  bool volume_share_varies(const Model& m) const override;
   void prepare(Model& m) const override;
   void bonds_changed(Model& m) const override;
   void reference_changed(Model& m) const override;

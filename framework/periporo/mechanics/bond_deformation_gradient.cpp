@@ -45,18 +45,29 @@ bool broken(const BondIntegration& b, Size p) {
   return true;
 }
 
+// With track_share_volume_changes: the change of ln J_q that the change of share alone made
+// over the step, the previous ln(Jbar / J_b) at the new share against the old, and the
+// new ln(Jbar / J_b) (0 where it is not defined: a share above 0 then stops the run).
+void record_share_volume_change(BondIntegration& b, Size p, double share, double previous, double J, double Jbar) {
+  b.share_volume_change[p] = (share - previous) * b.volume_mismatch[p];
+  b.volume_mismatch[p] = J > 0.0 && Jbar > 0.0 ? std::log(Jbar / J) : 0.0;
+}
+
+// previous_share: the shares of the previous step, when the changes are tracked.
 template <int D>
-void gradients(Model& m, BondVolume volume) {
+void gradients(Model& m, BondVolume volume, const std::vector<double>& previous_share) {
   auto& b = m.bond_integration;
   std::swap(b.previous_deformation_gradient, b.deformation_gradient);
   ++b.kinematics_count;
   const Size pairs = b.pair_count();
+  const bool tracked = !b.volume_mismatch.empty();
   std::atomic<Size> first_bad{pairs};
   parallel_for_chunks(pairs, [&](Size begin, Size end) {
     for (Size p = begin; p < end; ++p) {
       if (broken(b, p)) {
         for (Size q = b.ip_offset[p]; q < b.ip_offset[p + 1]; ++q)
           b.deformation_gradient[q] = b.previous_deformation_gradient[q];
+        if (tracked) b.share_volume_change[p] = 0.0;
         continue;
       }
       const BondKinematics<D> k = bond_kinematics<D>(m, p);
@@ -64,6 +75,7 @@ void gradients(Model& m, BondVolume volume) {
       const double J = F.determinant();
       bool bad = !(J > 0.0) || !std::isfinite(J);
       const double share = volume_share(b, p, volume);
+      if (tracked) record_share_volume_change(b, p, share, previous_share[p], J, k.average.determinant());
       if (share > 0.0 && !bad) {
         const double Jbar = k.average.determinant();
         bad = !(Jbar > 0.0);
@@ -125,16 +137,24 @@ void update_volume_shares(Model& m, BondVolume volume) {
   });
 }
 
-// Whether the pairs carry shares a_p: with volume="yielding", and with "points" once bonds
-// can break (3.6b).
 bool has_volume_shares(const Model& m, BondVolume volume) {
   if (volume == BondVolume::yielding) return true;
   return volume == BondVolume::points && m.bond_failure.critical_stretch > 0;
 }
 
+void track_share_volume_changes(BondIntegration& b) {
+  const Size n = b.pair_count();
+  if (b.volume_mismatch.size() == n) return;
+  b.volume_mismatch.assign(n, 0.0);
+  b.share_volume_change.assign(n, 0.0);
+  b.volume_share.assign(n, 0.0);
+}
+
 void compute_bond_deformation_gradients(Model& m, BondVolume volume) {
+  std::vector<double> previous_share;  // (a copy per step, only when tracked)
+  if (!m.bond_integration.volume_mismatch.empty()) previous_share = m.bond_integration.volume_share;
   if (has_volume_shares(m, volume)) update_volume_shares(m, volume);
-  m.dimension == 2 ? gradients<2>(m, volume) : gradients<3>(m, volume);
+  m.dimension == 2 ? gradients<2>(m, volume, previous_share) : gradients<3>(m, volume, previous_share);
 }
 
 }  // namespace periporo

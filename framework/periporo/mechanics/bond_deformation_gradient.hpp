@@ -37,6 +37,15 @@ BondKinematics<D> bond_kinematics(const Model& m, Size pair);
 // volume_share[p] for yielding.
 double volume_share(const BondIntegration& b, Size pair, BondVolume volume);
 
+// Whether the pairs carry shares a_p that change in a run: volume="yielding", and
+// "points" once bonds can break (theory 3.6b).
+bool has_volume_shares(const Model& m, BondVolume volume);
+
+// Asks the pairs to keep BondIntegration::volume_mismatch and share_volume_change, so that a
+// coupled field can take the bonds' volume change at the share of the step (theory 9.1).
+// Sizes them (and volume_share) to the pairs, zero, unless already sized.
+void track_share_volume_changes(BondIntegration& b);
+
 // Writes the integration points' F (3x3, F33 = 1 in plane strain) from the point F
 // (already computed) and the positions. A bond with det F_b <= 0 stops the run
 // (RunError naming its two points). Broken bonds keep their last F.

@@ -32,6 +32,7 @@ double re_reference(Model& m) {
   auto& b = m.bond_integration;
   std::fill(b.deformation_gradient.begin(), b.deformation_gradient.end(), Mat3::Identity());
   std::fill(b.previous_deformation_gradient.begin(), b.previous_deformation_gradient.end(), Mat3::Identity());
+  std::fill(b.volume_mismatch.begin(), b.volume_mismatch.end(), 0.0);  // Jbar = J_b = 1 in the new reference
   for (auto& mat : m.materials)
     if (mat.state_stride > 0) mat.model->re_reference_state(mat.state.data(), mat.integration_points.size());
   m.prepare_fields();  // the fields' operators on the new bonds (their values are kept)

@@ -37,6 +37,10 @@ void StepSnapshot::save(Model& m) {
     std::swap(bond_piola_stress_, b.piola_stress);
     b.piola_stress.resize(bond_piola_stress_.size());  // allocates on the first step only
     bond_kinematics_count_ = b.kinematics_count;
+    if (!b.volume_mismatch.empty()) {
+      volume_share_ = b.volume_share;
+      volume_mismatch_ = b.volume_mismatch;
+    }
   }
   energy_ = m.energy;
   time_ = m.time;
@@ -69,6 +73,10 @@ void StepSnapshot::restore(Model& m) {
     if (b.kinematics_count != bond_kinematics_count_) {
       std::swap(b.previous_deformation_gradient, b.deformation_gradient);
       b.kinematics_count = bond_kinematics_count_;
+    }
+    if (!b.volume_mismatch.empty()) {
+      b.volume_share = volume_share_;
+      b.volume_mismatch = volume_mismatch_;
     }
   }
   m.energy = energy_;

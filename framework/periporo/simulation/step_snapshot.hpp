@@ -33,6 +33,7 @@ class StepSnapshot {
   std::vector<char> detached_;
   std::vector<Mat3> bond_piola_stress_;  // the model's buffer of the step's start
   unsigned long bond_kinematics_count_ = 0;
+  std::vector<double> volume_share_, volume_mismatch_;  // only when the share changes are tracked
   Size broken_bonds_ = 0;
   EnergyLedger energy_;
   double time_ = 0;
