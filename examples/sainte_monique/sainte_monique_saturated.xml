@@ -30,6 +30,9 @@
     is one set away: the clay softening to c_r over 3 m of slip across a band one
     horizon wide, set "parameters.h_slip=(cr - c0) / 3" (the softening parameters are
     sainte_monique.xml's);
+  - the bond's own volume (not the dry scene's volume="yielding"): with it the brittle
+    variant goes unstable (ninth round; set correspondence.volume=yielding runs the
+    shipped variant to the end);
   - outputs add pore_pressure and effective_stress.
 -->
 <periporo dimension="2" title="paper example 2 saturated: Sainte-Monique with the pore water as a field">
