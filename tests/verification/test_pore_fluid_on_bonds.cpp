@@ -61,6 +61,28 @@ Energies energies(const Model& m, double K, double G, double M) {
   return e;
 }
 
+// An undamped run from the scene's initial velocity over `steps` steps: the largest change
+// of kinetic + skeleton + fluid energy, and the fluid's largest part, both over the
+// initial total.
+struct EnergyDrift {
+  double worst = 0, largest_fluid = 0;
+};
+EnergyDrift energy_drift(Simulation& sim, double K, double G, double M, int steps) {
+  Model& m = sim.model;
+  for (const auto& [dof, v] : sim.initial_velocity) m.velocity[dof] = v;
+  sim.integrator->initialize(m);
+  const Energies start = energies(m, K, G, M);
+  REQUIRE(start.kinetic > 0);
+  EnergyDrift d;
+  for (int n = 0; n < steps; ++n) {
+    sim.integrator->step(m, sim.time_step);
+    const Energies now = energies(m, K, G, M);
+    d.worst = std::max(d.worst, std::abs(now.total() - start.total()) / start.total());
+    d.largest_fluid = std::max(d.largest_fluid, now.fluid / start.total());
+  }
+  return d;
+}
+
 }  // namespace
 
 TEST_CASE("undrained on bonds, a free block keeps its energy: the pressure works only on the volume change the fluid sees") {
@@ -74,19 +96,7 @@ TEST_CASE("undrained on bonds, a free block keeps its energy: the pressure works
           {"field", "permeability=\"0\" biot_modulus=\"4.5e8\""},
           {"extra", "<initial_velocity vx=\"0.02 * cos(31.4159265 * x) * cos(31.4159265 * y) + 0.02 * sin(3 * y)\" "
                     "vy=\"0.02 * cos(31.4159265 * x) * cos(31.4159265 * y) - 0.02 * sin(2 * x)\"/>\n"}}));
-  Simulation& sim = *scene.simulation;
-  Model& m = sim.model;
-  for (const auto& [dof, v] : sim.initial_velocity) m.velocity[dof] = v;
-  sim.integrator->initialize(m);
-  const Energies start = energies(m, K, G, M);
-  REQUIRE(start.kinetic > 0);
-  double worst = 0, largest_fluid = 0;
-  for (int n = 0; n < 3000; ++n) {
-    sim.integrator->step(m, sim.time_step);
-    const Energies now = energies(m, K, G, M);
-    worst = std::max(worst, std::abs(now.total() - start.total()) / start.total());
-    largest_fluid = std::max(largest_fluid, now.fluid / start.total());
-  }
+  const auto [worst, largest_fluid] = energy_drift(*scene.simulation, K, G, M, 3000);
   INFO("largest energy change " << worst << " of the initial energy; the fluid held up to " << largest_fluid);
   CHECK(largest_fluid > 0.01);  // the fluid takes part in the exchange
   // Velocity Verlet conserves a variational system's energy to O((omega dt)^2), bounded,
@@ -216,21 +226,10 @@ TEST_CASE("undrained on bonds with volume=\"yielding\" at fixed shares, a free b
       "permeability=\"0\" biot_modulus=\"4.5e8\"",
       "<initial_velocity vx=\"0.02 * cos(31.4159265 * x) * cos(31.4159265 * y) + 0.02 * sin(3 * y)\" "
       "vy=\"0.02 * cos(31.4159265 * x) * cos(31.4159265 * y) - 0.02 * sin(2 * x)\"/>\n"));
-  Simulation& sim = *scene.simulation;
-  Model& m = sim.model;
-  set_indicators(m, 5);
-  for (const auto& [dof, v] : sim.initial_velocity) m.velocity[dof] = v;
-  sim.integrator->initialize(m);
-  const auto& shares = m.bond_integration.volume_share;
+  set_indicators(scene.simulation->model, 5);
+  const auto [worst, largest_fluid] = energy_drift(*scene.simulation, K, G, M, 3000);
+  const auto& shares = scene.simulation->model.bond_integration.volume_share;
   REQUIRE(std::count_if(shares.begin(), shares.end(), [](double a) { return a > 0.05 && a < 0.95; }) > 100);
-  const Energies start = energies(m, K, G, M);
-  double worst = 0, largest_fluid = 0;
-  for (int n = 0; n < 3000; ++n) {
-    sim.integrator->step(m, sim.time_step);
-    const Energies now = energies(m, K, G, M);
-    worst = std::max(worst, std::abs(now.total() - start.total()) / start.total());
-    largest_fluid = std::max(largest_fluid, now.fluid / start.total());
-  }
   INFO("largest energy change " << worst << " of the initial energy; the fluid held up to " << largest_fluid);
   CHECK(largest_fluid > 0.01);
   CHECK(worst < 0.01);  // the same bound as with the bond's own volume
