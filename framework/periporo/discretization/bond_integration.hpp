@@ -41,9 +41,10 @@ struct BondIntegration {
   std::vector<Mat3> previous_deformation_gradient;  // F_q at the start of the step
   std::vector<Mat3> piola_stress;                   // P_q
   // a_p in [0, 1]: the share of the pair's volume change taken from its ends (theory 3.6a);
-  // volume="yielding" only (theory 3.3a), set from the state at the start of each step.
+  // volume="yielding", and "points" with bond failure (theory 3.3a, 3.6b), set from the
+  // state at the start of each step.
   std::vector<double> volume_share;
-  // With volume="yielding" and a coupled field that follows the bonds' volume (the pore
+  // Where those shares change and a coupled field follows the bonds' volume (the pore
   // fluid, theory 9.1), per pair: ln(det Fbar / det F_b) of the current F_q, and the part
   // of ln J_q's change over the last step that the change of share alone made at fixed
   // motion, (a_p - a_p,previous) times the previous ln(det Fbar / det F_b). Empty unless

@@ -108,13 +108,12 @@ void report_inverted_bond(const Model& m, Size p, double J, const char* over) {
 }
 
 // a_p = 1 (points) or the largest indicator of the pair's integration points (one per
-// material; yielding), times
-// the intact share 1 - max(d_i, d_j) of its ends' families when bonds can break (theory
-// 3.3a). The ends' volume det Fbar is a fit over their families; a family that lost bonds
-// is fitted on one side only, and its det is no longer the clay's volume (in the
-// Sainte-Monique slope at dx = 1.5 the damaged points' mean stress reached -7.7 and
-// +1.2 MPa against 0.3 MPa of overburden, and the run went unstable). Without bond
-// failure every family is whole and the factor is 1.
+// material; yielding), times the intact share 1 - max(d_i, d_j) of its ends' families
+// when bonds can break (theory 3.6b). The ends' volume det Fbar is a fit over their
+// families; a family that lost bonds is fitted on one side only, and its det is no longer
+// the clay's volume (in the Sainte-Monique slope at dx = 1.5 the damaged points' mean
+// stress reached -7.7 and +1.2 MPa against 0.25 MPa of overburden, and the run went
+// unstable). Without bond failure every family is whole and the factor is 1.
 void update_volume_shares(Model& m, BondVolume volume) {
   auto& b = m.bond_integration;
   std::vector<double> indicator;  // (one allocation per step: small beside the step)
