@@ -20,6 +20,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,10 @@ struct Configuration {
   // skeleton, nu' = 0.3, and the pore water as a field), whose base weakens as the shipped
   // scene's.
   bool saturated = false;
+  // != 0: the undrained strength grows with depth by this gradient (Pa/m) about its value
+  // at mid-height, c0 (a strength_variability field; eleventh round): c(y) = c0 +
+  // gradient (below_toe + H/2 - y), the whole cohesion law scaled with it.
+  double strength_gradient = 0;
 };
 
 std::vector<Configuration> make_configurations() {
@@ -256,6 +261,21 @@ std::vector<Configuration> make_configurations() {
        {"parameters.dx=1.5", "parameters.eta=0.1", "parameters.rate_ref=1e-2"}, 0, 3.0, 0, 50, 2.5, 1, true},
       {"saturated_slip3_rate0.1", "saturated_slip3_rate0.1 at dx = 0.75 m", {"parameters.eta=0.1"}, 0, 3.0, 0, 50,
        2.5, 1, true},
+      // The undrained strength growing with depth (eleventh round): su / sigma'_p = 0.22
+      // (Mesri 1975) times the effective unit weight (1480 - 1000) 9.81 N/m^3 at a constant
+      // overconsolidation ratio, 1036 Pa/m: 26.2 kPa at the plateau's surface, 43.8 kPa at
+      // the toe level, c0 = 35 kPa at mid-height.
+      {"gradient_dx1.5", "yielding, the strength growing with depth by 1036 Pa/m, at dx = 1.5 m", {"parameters.dx=1.5"},
+       0, 0, 0, 50, 2.5, 1, false, 1036},
+      {"gradient_slip3_dx1.5", "gradient and the clay softening to c_r over 3 m of slip, at dx = 1.5 m",
+       {"parameters.dx=1.5"}, 0, 3.0, 0, 50, 2.5, 1, false, 1036},
+      {"gradient_slip3_rate0.1_dx1.5", "gradient_slip3 and the rate gain (eta 0.1 over 3e-6 1/s), at dx = 1.5 m",
+       {"parameters.dx=1.5", "parameters.eta=0.1"}, 0, 3.0, 0, 50, 2.5, 1, false, 1036},
+      {"gradient_slip3_rate0.1", "gradient_slip3_rate0.1 at dx = 0.75 m", {"parameters.eta=0.1"}, 0, 3.0, 0, 50, 2.5, 1,
+       false, 1036},
+      {"saturated_gradient_slip3_dx1.5", "saturated_slip3 with the strength growing with depth, at dx = 1.5 m",
+       {"parameters.dx=1.5"}, 0, 3.0, 0, 50, 2.5, 1, true, 1036},
+      {"saturated_gradient_slip3", "saturated_gradient_slip3 at dx = 0.75 m", {}, 0, 3.0, 0, 50, 2.5, 1, true, 1036},
       // (Not named "points_...": a row whose name holds "point" gets the point formulation.)
       {"ends_failure0.05_dx1.5", "the points' volume, bond failure (s_c = 0.05) and contact, at dx = 1.5 m",
        {"parameters.dx=1.5", "correspondence.volume=points"}, 0.05},
@@ -329,6 +349,13 @@ std::string scene_text(const Configuration& c) {
                 << "\" scale_of_fluctuation=\"" << c.theta_horizontal << " " << c.theta_vertical << "\" seed=\""
                 << c.seed << "\"/>\n\n";
     xml.insert(xml.find("  <stages>"), variability.str());
+  }
+  if (c.strength_gradient != 0) {
+    if (c.strength_cov > 0) throw std::runtime_error("a strength gradient and a random strength: one <strength_variability>");
+    std::ostringstream gradient;
+    gradient << "  <strength_variability type=\"field\" factor=\"1 + ${" << c.strength_gradient
+             << " / c0} * (${below_toe + H / 2} - y)\"/>\n\n";
+    xml.insert(xml.find("  <stages>"), gradient.str());
   }
   return xml;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "periporo/constitutive/hencky.hpp"
 
@@ -42,10 +43,14 @@ double cone_multiplier(const Trial& t, double zeta, const Parameters& p) {
 // is no longer piecewise linear. g(0) = F_tr > 0; g decreases while
 // 3 mu + K a1 a3 + a2 h R > 0 (checked at set-up up to ten decades). The root lies below
 // dg_max = q_tr / (3 mu), where q would vanish, and below the rate-independent root
-// (where g <= 0, since R >= 1: a stronger material flows less). Newton from there, kept
-// inside a shrinking bracket (bisection where a step leaves it: c and R have kinks at
-// the floor and at the reference rate). Returns a negative value when g(dg_max) > 0: no
-// point of the cone is reached (apex).
+// (where g <= 0, since R >= 1: a stronger material flows less). Newton from there in
+// x = ln dg: g(e^x) = q_tr - 3 mu e^x ... - a2 c R(x) is concave in x (R is linear in x
+// above the reference rate, -3 mu e^x concave), so from the right of the root Newton
+// stays to its right and converges monotonically. In dg itself g is convex, and the
+// first step from the right overshoots below zero (about 17 evaluations a return
+// instead of about 6, measured on the Sainte-Monique slide). Kept inside a shrinking
+// bracket (bisection where a step leaves it: c has a kink at the floor). Returns a
+// negative value when g(dg_max) > 0: no point of the cone is reached (apex).
 struct Consistency {
   double value, slope;
 };
@@ -62,14 +67,17 @@ double rate_dependent_cone_multiplier(const Trial& t, double zeta, const Paramet
   const double dg_max = t.q / (3 * mu);
   if (g(dg_max).value > 0) return -1.0;
   double low = 0, high = std::min(dg_max, std::max(cone_multiplier(t, zeta, p), 0.0));
+  if (!(high > 0)) return 0.0;  // F_tr within round-off of zero
   double dg = high;
   for (int iteration = 0; iteration < 100; ++iteration) {
     const Consistency at = g(dg);
     if (at.value == 0) return dg;
     (at.value > 0 ? low : high) = dg;
-    double next = at.slope < 0 ? dg - at.value / at.slope : 0.5 * (low + high);
+    // dg / dx = dg, so Newton's step in x is -g / (g' dg).
+    double next = at.slope < 0 ? dg * std::exp(-at.value / (at.slope * dg)) : 0.5 * (low + high);
+    if (std::abs(next - dg) <= 4 * std::numeric_limits<double>::epsilon() * dg) return next;
     if (!(next > low && next < high)) next = 0.5 * (low + high);
-    if (std::abs(next - dg) <= 1e-15 * dg_max || high - low <= 1e-15 * dg_max) return next;
+    if (high - low <= 1e-15 * dg_max) return next;
     dg = next;
   }
   return dg;

@@ -400,23 +400,29 @@ TEST_CASE("rate-dependent strength at the apex: the mean stress is a2 c R / a1 o
   // One step of extension with a small deviator, beyond the apex of the paper's soil
   // (outer cone, phi 35, psi 15, c0 20 kPa, no softening) with eta = 0.1 over 3e-6 1/s.
   // The whole trial deviator becomes plastic, dzeta = q_tr / 3 mu, with q_tr = sqrt 6 mu
-  // |dev e| of the imposed log strains e, so R = 1 + eta log10(sqrt 3 dzeta / (dt ref)).
+  // |dev e| of the imposed log strains e, so R = 1 + eta log10(max(1, sqrt 3 dzeta /
+  // (dt ref))). The same step over 1e4 s is at 0.15 of the reference rate: there R = 1,
+  // the rate-independent apex (without the max(1, ...) the apex would sink by 8 %).
   auto attributes = paper_soil("outer_cone");
   attributes["softening_modulus"] = "0";
   attributes["rate_parameter"] = "0.1";
   attributes["reference_strain_rate"] = "3e-6";
   auto model = dp(attributes);
   const Cone c = outer(35 * deg, 15 * deg);
-  const double mu = 2.2e6, dt = 0.01;
+  const double mu = 2.2e6;
   const Vec3 e(0.024, 0.02, 0.02);
-  MaterialPoint mp(*model);
-  mp.step(Mat3(e.array().exp().matrix().asDiagonal()), dt);
   const Vec3 deviator = e - Vec3::Constant(e.mean());
   const double dzeta = std::sqrt(6.0) * mu * deviator.norm() / (3 * mu);
-  const double R = 1 + 0.1 * std::log10(std::sqrt(3.0) * dzeta / (dt * 3e-6));
-  const Mat3 tau = mp.kirchhoff_stress();
-  CHECK(von_mises(tau) < 1e-9 * p0);
-  CHECK(zeta_of(mp) == Approx(dzeta).epsilon(1e-12));
-  CHECK(R > 1.3);
-  CHECK(mean(tau) == Approx(c.a2 * 2e4 * R / c.a1).epsilon(1e-10));
+  for (const double dt : {0.01, 1e4}) {
+    MaterialPoint mp(*model);
+    mp.step(Mat3(e.array().exp().matrix().asDiagonal()), dt);
+    const double rate = std::sqrt(3.0) * dzeta / dt;
+    const double R = 1 + 0.1 * std::log10(std::max(1.0, rate / 3e-6));
+    INFO("dt " << dt << " s: plastic rate / reference " << rate / 3e-6 << ", R " << R);
+    const Mat3 tau = mp.kirchhoff_stress();
+    CHECK(von_mises(tau) < 1e-9 * p0);
+    CHECK(zeta_of(mp) == Approx(dzeta).epsilon(1e-12));
+    CHECK((dt < 1 ? R > 1.3 : rate < 0.2 * 3e-6));
+    CHECK(mean(tau) == Approx(c.a2 * 2e4 * R / c.a1).epsilon(1e-10));
+  }
 }
