@@ -3,7 +3,8 @@
 // the residual strength, the soil below the toe, a weak (low-friction) base, the
 // resolution, bond failure with contact, the formulation (bond-associated as shipped,
 // with the bond's own volume, the ends' volume, or the ends' where the clay flows, or the
-// point formulation with its penalty), the time step. Each run writes its
+// point formulation with its penalty), the time step, the clay's strength in space
+// (random, or growing with depth), a strength growing with the rate. Each run writes its
 // outputs (VTK, point tables, landslide measures) to OUT/NAME and prints one table row:
 // points, steps, time step, wall time (stage and total), retrogression, run-out,
 // collapses, stages of retrogression, horsts on the last profile; a run that goes
