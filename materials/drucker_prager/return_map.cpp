@@ -44,13 +44,15 @@ double cone_multiplier(const Trial& t, double zeta, const Parameters& p) {
 // 3 mu + K a1 a3 + a2 h R > 0 (checked at set-up up to ten decades). The root lies below
 // dg_max = q_tr / (3 mu), where q would vanish, and below the rate-independent root
 // (where g <= 0, since R >= 1: a stronger material flows less). Newton from there in
-// x = ln dg: g(e^x) = q_tr - 3 mu e^x ... - a2 c R(x) is concave in x (R is linear in x
-// above the reference rate, -3 mu e^x concave), so from the right of the root Newton
-// stays to its right and converges monotonically. In dg itself g is convex, and the
-// first step from the right overshoots below zero (about 17 evaluations a return
-// instead of about 6, measured on the Sainte-Monique slide). Kept inside a shrinking
-// bracket (bisection where a step leaves it: c has a kink at the floor). Returns a
-// negative value when g(dg_max) > 0: no point of the cone is reached (apex).
+// x = ln dg. Above the reference rate R is linear in x, so
+//   d2g/dx2 = -e^x (3 mu + K a1 a3 + a2 h (R + 2 eta / ln 10)) < 0
+// within the set-up check's margin (R up to 1 + 10 eta), and below it R = 1: g is concave
+// in x, and from the right of the root Newton stays to its right and converges
+// monotonically. In dg itself g is convex (the log), and the first step from the right
+// overshoots below zero: about 17 evaluations a return instead of about 7, measured on
+// the Sainte-Monique slide (docs/theory.md 4.3b). Kept inside a shrinking bracket
+// (bisection where a step leaves it: c has a kink at the floor). Returns a negative
+// value when g(dg_max) > 0: no point of the cone is reached (apex).
 struct Consistency {
   double value, slope;
 };
