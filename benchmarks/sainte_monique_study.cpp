@@ -56,6 +56,13 @@ struct Configuration {
   // at mid-height, c0 (a strength_variability field; eleventh round): c(y) = c0 +
   // gradient (below_toe + H/2 - y), the whole cohesion law scaled with it.
   double strength_gradient = 0;
+  // How the slide starts (twelfth round). release: the retaining support of the eroded
+  // slope is removed at t = 0 (the paper's trigger, the scene as shipped). toe_block: the
+  // slope stands uneroded; its support goes at t = -10 s and a damped stage lets it come
+  // to rest as a free slope; at t = 0 an event removes the toe block (the lowest
+  // `erosion` metres in front of the eroded face), which leaves the shipped geometry.
+  // toe_block_at_release: the same block and support both removed at t = 0.
+  std::string trigger = "release";
 };
 
 std::vector<Configuration> make_configurations() {
@@ -277,6 +284,17 @@ std::vector<Configuration> make_configurations() {
       {"saturated_gradient_slip3_dx1.5", "saturated_slip3 with the strength growing with depth, at dx = 1.5 m",
        {"parameters.dx=1.5"}, 0, 3.0, 0, 50, 2.5, 1, true, 1036},
       {"saturated_gradient_slip3", "saturated_gradient_slip3 at dx = 0.75 m", {}, 0, 3.0, 0, 50, 2.5, 1, true, 1036},
+      // The trigger (twelfth round): a toe block removed from a slope at rest.
+      {"toe_block_dx1.5", "yielding, triggered by removing the toe block from the free uneroded slope, at dx = 1.5 m",
+       {"parameters.dx=1.5"}, 0, 0, 0, 50, 2.5, 1, false, 0, "toe_block"},
+      {"toe_block_at_release_dx1.5", "yielding, the toe block and the support removed together at t = 0, at dx = 1.5 m",
+       {"parameters.dx=1.5"}, 0, 0, 0, 50, 2.5, 1, false, 0, "toe_block_at_release"},
+      {"toe_block", "toe_block at dx = 0.75 m", {}, 0, 0, 0, 50, 2.5, 1, false, 0, "toe_block"},
+      {"toe_block_slip3_dx1.5", "toe_block with the clay softening to c_r over 3 m of slip, at dx = 1.5 m",
+       {"parameters.dx=1.5"}, 0, 3.0, 0, 50, 2.5, 1, false, 0, "toe_block"},
+      {"toe_block_gradient_slip3_dx1.5", "toe_block_slip3 with the strength growing with depth, at dx = 1.5 m",
+       {"parameters.dx=1.5"}, 0, 3.0, 0, 50, 2.5, 1, false, 1036, "toe_block"},
+      {"toe_block_slip3", "toe_block_slip3 at dx = 0.75 m", {}, 0, 3.0, 0, 50, 2.5, 1, false, 0, "toe_block"},
       // (Not named "points_...": a row whose name holds "point" gets the point formulation.)
       {"ends_failure0.05_dx1.5", "the points' volume, bond failure (s_c = 0.05) and contact, at dx = 1.5 m",
        {"parameters.dx=1.5", "correspondence.volume=points"}, 0.05},
@@ -328,6 +346,44 @@ Configuration pinned(const Configuration& c) {
   return out;
 }
 
+// Replaces the first occurrence of `from` in xml by `to` (which must be there: the study
+// edits the shipped scene's text).
+void replace_in(std::string& xml, const std::string& from, const std::string& to) {
+  const auto at = xml.find(from);
+  if (at == std::string::npos) throw std::runtime_error("the scene no longer holds: " + from);
+  xml.replace(at, from.size(), to);
+}
+
+// The toe-block trigger: the slope uneroded (its face straight down to the toe level), the
+// retaining support on that whole face, and the block in front of the eroded face, the
+// lowest `erosion` metres, removed by an event; after it the geometry is the shipped one.
+void with_toe_block(std::string& xml, const Configuration& c) {
+  if (c.saturated) throw std::runtime_error("the toe block is built for the dry scene only (the saturated scene's "
+                                            "initial pore pressure follows the eroded face)");
+  const std::string foot = "${crest + H / tan(angle*deg)}";
+  replace_in(xml, "${face_foot} ${below_toe}
+                       ${face_foot} ${below_toe + erosion}",
+             foot + " ${below_toe}");
+  replace_in(xml, "${face_foot} ${below_toe + erosion}  ${face_foot} ${below_toe}"", foot + " ${below_toe}"");
+  replace_in(xml, "${face_foot} ${below_toe + erosion}  ${face_foot + 0.01} ${ground}"", foot + " ${ground}"");
+  replace_in(xml, "  </regions>",
+             "    <region name=\"toe_block\"><box lower=\"${face_foot} ${below_toe}\" "
+             "upper=\"${front_end + 1} ${below_toe + erosion}\"/></region>\n  </regions>");
+  if (c.trigger == "toe_block") {
+    replace_in(xml, "  </stages>",
+               "    <stage name=\"free_slope\" re_reference=\"false\" equilibrium_tolerance=\"0.01\">\n"
+               "      <integrator type=\"explicit_newmark\" end_time=\"10\" damping=\"adaptive\"/>\n"
+               "    </stage>\n  </stages>");
+    replace_in(xml, "<event time=\"0\" remove_boundary=\"retaining\"/>",
+               "<event time=\"-10\" remove_boundary=\"retaining\"/>\n    <event time=\"0\" remove_region=\"toe_block\"/>");
+  } else if (c.trigger == "toe_block_at_release") {
+    replace_in(xml, "<event time=\"0\" remove_boundary=\"retaining\"/>",
+               "<event time=\"0\" remove_boundary=\"retaining\"/>\n    <event time=\"0\" remove_region=\"toe_block\"/>");
+  } else {
+    throw std::runtime_error("unknown trigger '" + c.trigger + "'");
+  }
+}
+
 std::string scene_text(const Configuration& c) {
   const char* file = c.saturated ? "sainte_monique_saturated.xml" : "sainte_monique.xml";
   std::ifstream in(fs::path(PERIPORO_SOURCE_DIR) / "examples/sainte_monique" / file);
@@ -358,6 +414,7 @@ std::string scene_text(const Configuration& c) {
              << " / c0} * (${below_toe + H / 2} - y)\"/>\n\n";
     xml.insert(xml.find("  <stages>"), gradient.str());
   }
+  if (c.trigger != "release") with_toe_block(xml, c);
   return xml;
 }
 

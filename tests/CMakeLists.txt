@@ -79,6 +79,7 @@ periporo_test_suite(verification
   verification/test_re_reference.cpp
   verification/test_bond_failure.cpp
   verification/test_stages_events.cpp
+  verification/test_point_removal.cpp
   verification/test_strength_variability.cpp
   verification/test_contact.cpp
   verification/test_split_stabilization.cpp

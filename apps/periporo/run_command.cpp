@@ -94,8 +94,12 @@ std::string describe(const Scene& scene) {
     text += line;
   }
   for (const auto& e : s.events) {
-    std::snprintf(line, sizeof line, "event      t = %g s: remove boundary conditions '%s'\n", e.time,
-                  e.remove_boundary.c_str());
+    if (e.remove_region.empty())
+      std::snprintf(line, sizeof line, "event      t = %g s: remove boundary conditions '%s'\n", e.time,
+                    e.remove_boundary.c_str());
+    else
+      std::snprintf(line, sizeof line, "event      t = %g s: remove the %zu points of region '%s'\n", e.time,
+                    static_cast<std::size_t>(s.model.region_size(e.points)), e.remove_region.c_str());
     text += line;
   }
   return text;

@@ -83,6 +83,9 @@ class ShortRangeContact final : public BoundaryCondition {
 
  private:
   Vec3 position(const Model& m, Index i) const { return m.point_vector(m.position, i); }
+  // The volume a point repels with: none once an event removed it (the force on it is
+  // dropped with its body force, Model::compute_body_force).
+  static double contact_volume(const Model& m, Index i) { return m.is_removed(i) ? 0.0 : m.volume[i]; }
 
   // The region's points that can touch an owned one, in increasing global id: on one rank
   // all of them; on several, every rank's owned points within r_c of this rank's owned
@@ -98,7 +101,7 @@ class ShortRangeContact final : public BoundaryCondition {
     candidates_.clear();
     const auto add_owned = [&] {
       first_owned_ = candidates_.size();
-      for (Index i : owned_) candidates_.push_back({m.global_id(i), position(m, i), m.volume[i]});
+      for (Index i : owned_) candidates_.push_back({m.global_id(i), position(m, i), contact_volume(m, i)});
     };
     const Communicator& comm = Communicator::world();
     if (!comm.distributed()) {
@@ -123,7 +126,7 @@ class ShortRangeContact final : public BoundaryCondition {
       for (Index i : owned_) {
         const Vec3 x = position(m, i);
         if ((x.array() < reach_lo.array()).any() || (x.array() > reach_hi.array()).any()) continue;
-        outgoing.back().insert(outgoing.back().end(), {static_cast<double>(m.global_id(i)), m.volume[i], x.x(), x.y(), x.z()});
+        outgoing.back().insert(outgoing.back().end(), {static_cast<double>(m.global_id(i)), contact_volume(m, i), x.x(), x.y(), x.z()});
       }
     }
     const std::vector<std::vector<double>> received = comm.exchange(peers, outgoing);

@@ -54,6 +54,7 @@ SurfaceProfile surface_profile(const Model& m, double x0, double x1, double bin)
     if (std::isnan(h) || top > h) h = top;
   };
   for (Size i = 0; i < m.point_count(); ++i) {
+    if (m.is_removed(i)) continue;  // taken out of the body by an event: no longer ground
     const double x = along(m, m.position, i), top = height(m, m.position, i) + 0.5 * m.spacing;
     const double own = std::floor((x - x0) / bin);
     raise(own, top);
@@ -98,7 +99,7 @@ double retrogression(const Model& m, const SlopeReference& ref, double threshold
   double x = nan;
   for (Size i = 0; i < m.point_count(); ++i) {
     const double X = along(m, m.reference_position, i);
-    if (displacement_since(m, start, i) > threshold && (std::isnan(x) || X < x)) x = X;
+    if (!m.is_removed(i) && displacement_since(m, start, i) > threshold && (std::isnan(x) || X < x)) x = X;
   }
   return ref.crest_x - x;
 }
@@ -106,7 +107,7 @@ double retrogression(const Model& m, const SlopeReference& ref, double threshold
 double run_out(const Model& m, const SlopeReference& ref) {
   double front = -1e300;
   for (Size i = 0; i < m.point_count(); ++i)
-    if (along(m, m.reference_position, i) <= ref.toe)
+    if (along(m, m.reference_position, i) <= ref.toe && !m.is_removed(i))
       front = std::max(front, along(m, m.position, i) + 0.5 * m.spacing);
   return front - ref.front_x;
 }

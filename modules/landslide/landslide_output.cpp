@@ -204,7 +204,8 @@ class LandslideOutput final : public Output {
     if (!writer_) return;
     if (start_displacement_.empty()) save_start(m);
     double largest = 0;
-    for (Size i = 0; i < m.point_count(); ++i) largest = std::max(largest, displacement_since(m, start_displacement_, i));
+    for (Size i = 0; i < m.point_count(); ++i)
+      if (!m.is_removed(i)) largest = std::max(largest, displacement_since(m, start_displacement_, i));
     times_.push_back(m.time);
     kinetic_.push_back(e);
     // The farthest back the slide has reached so far: a scarp does not heal, while the
@@ -278,6 +279,12 @@ class LandslideOutput final : public Output {
     gather(m.position, D, whole_.position);
     gather(m.displacement, D, whole_.displacement);
     gather(m.volume, 1, whole_.volume);
+    if (comm.any(!m.removed.empty())) {  // the points an event took out (the measures skip them)
+      std::vector<double> removed(m.point_count(), 0.0), whole_removed;
+      for (Size i = 0; i < m.point_count(); ++i) removed[i] = m.is_removed(i) ? 1.0 : 0.0;
+      gather(removed, 1, whole_removed);
+      whole_.removed.assign(whole_removed.begin(), whole_removed.end());
+    }
     // F for the deformed cells of the surface profile, 9 components per point.
     std::vector<double> F(m.point_count() * 9), whole_F;
     for (Size i = 0; i < m.point_count(); ++i)

@@ -75,6 +75,9 @@ std::vector<PointField> available_point_fields(const Model& model) {
                    [](const Model& m, Size i) { return m.deformation_gradient[i].determinant(); }),
       scalar_field("damage", "share of the family's neighbour volume whose bond broke (bond failure; 0: none, 1: all)",
                    [](const Model& m, Size i) { return damage(m, i); }),
+      scalar_field("removed", "1 where an event took the point out of the body (it stays where it was, carrying "
+                              "nothing: threshold it away in ParaView), else 0",
+                   [](const Model& m, Size i) { return m.is_removed(i) ? 1.0 : 0.0; }),
       scalar_field("material_id", "index of the material in <materials>",
                    [](const Model& m, Size i) { return static_cast<double>(m.material_of[i]); }),
       scalar_field("volume", "reference volume (m^3; m^2 per unit thickness in 2D)",
@@ -108,7 +111,7 @@ std::vector<PointField> available_point_fields(const Model& model) {
 std::vector<std::string> core_point_field_names() {
   return {"displacement", "velocity", "acceleration", "force_density", "stress",
           "first_piola_stress", "deformation_gradient", "mean_stress", "deviatoric_stress",
-          "J", "damage", "material_id", "volume"};
+          "J", "damage", "removed", "material_id", "volume"};
 }
 
 }  // namespace periporo

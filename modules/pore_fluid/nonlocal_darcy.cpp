@@ -72,7 +72,7 @@ void NonlocalDarcy::prepare(const Model& m, double mobility, const std::vector<c
       mirror_conductance_[k] = mobility_ * 0.25 * (calibration_[i] + calibration_[j]) *
                                (w * m.volume[j] * m.volume[i] + w * m.volume[i] * m.volume[j]) / r2;
     }
-  check_broken_ = m.bond_failure.critical_stretch > 0;
+  check_broken_ = m.bonds_can_break();
 }
 
 // Checked at set-up; a re-referenced body may have moved through the fixed plane. Every

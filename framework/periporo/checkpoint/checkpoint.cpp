@@ -161,7 +161,7 @@ void for_each_array(Model& m, Visit&& visit) {
   for (std::size_t k = 0; k < m.materials.size(); ++k)
     visit("material_state_" + std::to_string(k), m.materials[k].state.data(), m.materials[k].state.size(),
           Entity::material_slot, k);
-  if (m.bond_failure.critical_stretch > 0)
+  if (m.bonds_can_break())
     visit("bond_weight", m.bonds.weight.data(), m.bonds.weight.size(), Entity::bond, 0);
   for (auto& [name, field] : m.extra_fields)
     if (field.state) visit("field_" + name, field.values.data(), field.values.size(), Entity::point, 0);
@@ -401,14 +401,14 @@ void restore_checkpoint(Simulation& simulation, const fs::path& file) {
     m.energy.external_work = read_doubles(h5.get(), "external_work", file).at(0);
     m.energy.dissipated = read_doubles(h5.get(), "dissipated", file).at(0);
   });
-  if (m.bond_failure.critical_stretch > 0) {  // (the shape tensors with broken bonds are restored above)
+  if (m.bonds_can_break()) {  // (the shape tensors with broken bonds are restored above)
     mark_detached_points(m);
     const Size first = m.bonds.offset[m.decomposition.owned_begin], last = m.bonds.offset[m.decomposition.owned_end];
     m.broken_bonds = static_cast<Size>(std::count(m.bonds.weight.begin() + static_cast<std::ptrdiff_t>(first),
                                                   m.bonds.weight.begin() + static_cast<std::ptrdiff_t>(last), 0.0));
     m.formulation->bonds_changed(m);  // weights derived from the restored bonds
   }
-  if (m.on_bonds() && m.bond_failure.critical_stretch <= 0)
+  if (m.on_bonds() && !m.bonds_can_break())
     m.formulation->bonds_changed(m);  // the weights from the restored factors (theory 3.7)
   m.prepare_fields();  // operators on the restored reference and bonds (values restored above)
   m.step = info.step;

@@ -80,9 +80,9 @@ void BondAssociatedCorrespondence::prepare(Model& m) const {
 
 void BondAssociatedCorrespondence::make_sub_families(Model& m) const {
   if (gradient_ != Gradient::sub_family) return;
-  if (m.bond_failure.critical_stretch > 0)
+  if (m.bonds_can_break())
     throw InputError(where_,
-                     "gradient=\"sub_family\" does not take <bond_failure>: a broken bond would still couple its "
+                     "gradient=\"sub_family\" does not take <bond_failure> or an <event> that removes points: a broken bond would still couple its "
                      "ends through the lenses of the bonds around it. Use gradient=\"breitzman_dayal\" "
                      "(docs/theory.md 3.8)");
   auto& b = m.bond_integration;

@@ -120,7 +120,7 @@ void update_volume_shares(Model& m, BondVolume volume) {
   if (volume == BondVolume::yielding) m.integration_point_yielding(indicator);
   else indicator.assign(b.size(), 1.0);
   std::vector<double> intact;
-  if (m.bond_failure.critical_stretch > 0) {
+  if (m.bonds_can_break()) {
     intact.resize(m.point_count());
     parallel_for_chunks(m.point_count(), [&](Size begin, Size end) {
       for (Size i = begin; i < end; ++i) intact[i] = 1.0 - damage(m, i);
@@ -138,7 +138,7 @@ void update_volume_shares(Model& m, BondVolume volume) {
 
 bool has_volume_shares(const Model& m, BondVolume volume) {
   if (volume == BondVolume::yielding) return true;
-  return volume == BondVolume::points && m.bond_failure.critical_stretch > 0;
+  return volume == BondVolume::points && m.bonds_can_break();
 }
 
 void track_share_volume_changes(BondIntegration& b) {

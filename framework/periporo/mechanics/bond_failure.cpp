@@ -67,19 +67,13 @@ Size detach(Model& m, Size i) {
   return broken;
 }
 
-}  // namespace
-
-Size break_stretched_bonds(Model& m) {
-  if (m.detached.empty()) m.detached.assign(m.point_count(), 0);
-  Broken broken = break_by_stretch(m);
+// Points whose remaining bonds no longer span every direction cannot have a shape
+// tensor: they leave the body (all their bonds break) and move on as free particles.
+// Detaching can leave a neighbour short of bonds in turn, hence the loop. Only an owned
+// point's family is whole, so its owner decides; its ghosts follow that decision.
+// Collective. Recomputes the shape tensors of every point.
+void detach_singular_points(Model& m, Broken& broken) {
   const Communicator& comm = Communicator::world();
-  // On several ranks the detaching below is collective: every rank takes part when any
-  // bond broke anywhere.
-  if (!comm.any(broken.here > 0)) return 0;
-  // Points whose remaining bonds no longer span every direction cannot have a shape
-  // tensor: they leave the body (all their bonds break) and move on as free particles.
-  // Detaching can leave a neighbour short of bonds in turn, hence the loop. Only an owned
-  // point's family is whole, so its owner decides; its ghosts follow that decision.
   for (;;) {
     std::vector<Size> singular;
     compute_shape_tensors(m, singular);
@@ -99,6 +93,41 @@ Size break_stretched_bonds(Model& m) {
     }
     if (comm.sum(static_cast<long long>(fresh)) == 0) break;
   }
+}
+
+}  // namespace
+
+Size break_stretched_bonds(Model& m) {
+  if (m.detached.empty()) m.detached.assign(m.point_count(), 0);
+  Broken broken = break_by_stretch(m);
+  // On several ranks the detaching is collective: every rank takes part when any bond
+  // broke anywhere.
+  if (!Communicator::world().any(broken.here > 0)) return 0;
+  detach_singular_points(m, broken);
+  m.broken_bonds += broken.owned;
+  return broken.here;
+}
+
+Size remove_points(Model& m, const std::vector<Index>& points) {
+  if (m.detached.empty()) m.detached.assign(m.point_count(), 0);
+  if (m.removed.empty()) m.removed.assign(m.point_count(), 0);
+  Broken broken;
+  // Every rank holds the region's ghosts too (regions are selected on all held points),
+  // so each breaks the same bonds without an exchange.
+  for (Index i : points) {
+    const Size n = detach(m, static_cast<Size>(i));
+    broken.here += n;
+    if (m.decomposition.owns(static_cast<Size>(i))) broken.owned += n;
+    m.removed[static_cast<Size>(i)] = 1;
+    // At rest from now on: without bonds the next force computation gives L = 0, and
+    // Model::compute_body_force leaves them without b; the L of the last step is cleared
+    // here because the step after the event starts from it. (The neighbours keep the
+    // removed bonds' force for that first half step: the removal happens within dt/2.)
+    const Size D = static_cast<Size>(m.dimension);
+    for (Size d = D * static_cast<Size>(i); d < D * (static_cast<Size>(i) + 1); ++d)
+      m.velocity[d] = m.acceleration[d] = m.force_density[d] = 0.0;
+  }
+  detach_singular_points(m, broken);
   m.broken_bonds += broken.owned;
   return broken.here;
 }

@@ -7,6 +7,8 @@
 // break together (their stretch is the same number).
 #pragma once
 
+#include <vector>
+
 #include "periporo/base/types.hpp"
 
 namespace periporo {
@@ -20,6 +22,13 @@ class Model;
 // body forces, and frictional_plane if its region holds it). Shape tensors of the
 // points that lost bonds are recomputed.
 Size break_stretched_bonds(Model& m);
+
+// Takes these points out of the body (an excavation, a block eroded away; a scene event):
+// all their bonds break in both directions and they are marked removed, with zero
+// velocity and acceleration, so that they stay where they were and carry nothing. Their
+// neighbours' shape tensors are recomputed; a neighbour left without a usable family is
+// detached as by bond failure. Returns how many bond directions broke here. Collective.
+Size remove_points(Model& m, const std::vector<Index>& points);
 
 // Peridynamic damage of point i: the share of its family's neighbour volume whose bond
 // broke, sum of V_j over broken bonds / sum of V_j over the family (0: no bond broke,

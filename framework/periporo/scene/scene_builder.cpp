@@ -138,6 +138,11 @@ class SceneReader : private ElementReader {
       expect_children(failure, {});
       m.bond_failure.critical_stretch = params(failure, scene_schema::bond_failure()).real("critical_stretch");
     }
+    // An event that removes points breaks bonds: the formulation and the fields set up for
+    // bonds that change (read_events checks the event itself).
+    if (const auto events = doc_.root().child("events"))
+      for (const auto& n : events.children("event"))
+        if (n.attribute("remove_region")) m.bond_failure.removal = true;
   }
 
   // <correspondence type="point|bond_associated"> (point when absent).
@@ -549,7 +554,8 @@ class SceneReader : private ElementReader {
   void check_conflicting_motion_here(const Simulation& sim) const {
     const Model& m = sim.model;
     std::vector<std::string> removed;
-    for (const auto& e : sim.events) removed.push_back(e.remove_boundary);
+    for (const auto& e : sim.events)
+      if (!e.remove_boundary.empty()) removed.push_back(e.remove_boundary);  // (not a region's removal)
     const Size D = static_cast<Size>(m.dimension);
     std::vector<int> owner(D * m.point_count(), -1);
     std::vector<char> held(D * m.point_count());
@@ -881,8 +887,15 @@ class SceneReader : private ElementReader {
       const Parameters p = params(n, scene_schema::event());
       Event e;
       e.time = p.real("time");
-      e.remove_boundary = p.string("remove_boundary");
       e.where = where(n).describe();
+      if (p.has("remove_boundary") == p.has("remove_region"))
+        throw InputError(where(n), "an <event> takes one of remove_boundary (a named boundary condition) and "
+                                   "remove_region (the points of a region)");
+      if (p.has("remove_region")) {
+        read_removal(sim, p, e, first);
+        continue;
+      }
+      e.remove_boundary = p.string("remove_boundary");
       const auto& names = sim.model.boundary_names;
       if (std::find(names.begin(), names.end(), e.remove_boundary) == names.end()) {
         std::vector<std::string> known;
@@ -893,10 +906,27 @@ class SceneReader : private ElementReader {
       }
       for (const auto& other : sim.events)
         if (other.remove_boundary == e.remove_boundary) p.fail("remove_boundary", "'" + e.remove_boundary + "' is removed twice");
-      if (e.time > sim.end_time) p.fail("time", "is after the end of the run (end_time " + std::to_string(sim.end_time) + " s)");
-      if (e.time < first) p.fail("time", "is before the first stage begins (t = " + std::to_string(first) + " s)");
+      check_event_time(sim, p, e, first);
       sim.events.push_back(e);
     }
+  }
+
+  void check_event_time(const Simulation& sim, const Parameters& p, const Event& e, double first) {
+    if (e.time > sim.end_time) p.fail("time", "is after the end of the run (end_time " + std::to_string(sim.end_time) + " s)");
+    if (e.time < first) p.fail("time", "is before the first stage begins (t = " + std::to_string(first) + " s)");
+  }
+
+  // <event remove_region="..."/>: the region's points leave the body at that time.
+  void read_removal(Simulation& sim, const Parameters& p, Event& e, double first) {
+    const SetupContext context(sim.model, regions_);
+    const Region& region = context.region(p, "remove_region");
+    if (region.name == "all") p.fail("remove_region", "would remove the whole body");
+    e.remove_region = region.name;
+    e.points = region.points;
+    for (const auto& other : sim.events)
+      if (other.remove_region == e.remove_region) p.fail("remove_region", "'" + e.remove_region + "' is removed twice");
+    check_event_time(sim, p, e, first);
+    sim.events.push_back(e);
   }
 
   void read_outputs(Simulation& sim) {
@@ -1079,7 +1109,7 @@ std::vector<SceneElementDoc> scene_element_docs() {
                                                 "those of its type. Several conditions may share a name: an "
                                                 "event removes them together.", boundary_common()},
       {"periporo/events/event", "A change of the scene at a given time: removes a named boundary condition (give "
-                                "the <boundary> a name attribute).", event()},
+                                "the <boundary> a name attribute) or the points of a region.", event()},
       {"periporo/bond_failure", "Optional bond failure by critical stretch (bonds break for good; a "
                                 "point left without bonds in enough directions stops the run).", bond_failure()},
       {"periporo/fields/field", "A coupled field beside the solid's motion (for instance the pore fluid of the "

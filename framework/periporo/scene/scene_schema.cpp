@@ -226,7 +226,14 @@ ParameterSchema event() {
   ParameterSchema s;
   s.real("time", "s", "When it happens: before the first step that starts at or after this time (stages run "
                       "on negative times).");
-  s.string("remove_boundary", "Name of the boundary conditions it removes, all those that carry it (for instance a retaining support).");
+  s.string("remove_boundary", "Name of the boundary conditions it removes, all those that carry it (for instance a "
+                              "retaining support). Give this or remove_region.")
+      .optional();
+  s.string("remove_region", "Name of a region whose points it takes out of the body (an excavation, a toe block "
+                            "eroded away): all their bonds break, they stay where they were and carry nothing, "
+                            "and contact, the landslide measures and the ground profile skip them. The output "
+                            "field 'removed' marks them. Give this or remove_boundary.")
+      .optional();
   return s;
 }
 

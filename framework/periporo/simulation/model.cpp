@@ -207,6 +207,12 @@ void Model::compute_body_force(double t) {
   std::fill(body_force.begin(), body_force.end(), 0.0);
   for (const auto& bc : boundaries)
     if (bc->applies_force()) bc->add_force_density(*this, t);
+  // The points an event removed carry no load: their weight leaves the supports'
+  // reactions with them (their bonds are broken, so they exert no internal force either).
+  if (!removed.empty())
+    for (Size i = 0; i < point_count(); ++i)
+      if (removed[i])
+        for (Size d = static_cast<Size>(dimension) * i; d < static_cast<Size>(dimension) * (i + 1); ++d) body_force[d] = 0.0;
 }
 
 void Model::assemble_acceleration(double t) {

@@ -68,8 +68,11 @@ struct Stabilization {
 };
 
 // Optional bond failure (mechanics/bond_failure.hpp): critical stretch s_c; 0: off.
+// Bonds also break when a scene event removes points (an excavation, a block eroded
+// away): removal tells the set-up that the bonds may change during the run.
 struct BondFailure {
   double critical_stretch = 0;
+  bool removal = false;
 };
 
 class Model {
@@ -89,6 +92,10 @@ class Model {
   BondFailure bond_failure;
   Size broken_bonds = 0;       // bond directions broken so far
   std::vector<char> detached;  // with bond failure: points left without a usable family
+  // Points taken out of the body by an event (mechanics/bond_failure.hpp remove_points):
+  // no bonds, no force, no motion; contact, the landslide measures and the ground skip
+  // them. Empty until an event removes some.
+  std::vector<char> removed;
 
   // -- per point, `dimension` components each --
   std::vector<double> reference_position;  // X
@@ -154,6 +161,10 @@ class Model {
   // the material states (after bonds).
   void prepare();
   bool on_bonds() const { return formulation && formulation->on_bonds(); }
+  // Whether bond weights may change during the run (bond failure or a removal event):
+  // then checkpoints keep them and the formulations re-derive what depends on them.
+  bool bonds_can_break() const { return bond_failure.critical_stretch > 0 || bond_failure.removal; }
+  bool is_removed(Size i) const { return !removed.empty() && removed[i]; }
   // Sets the stabilisation and recomputes G_i (and r_i) from the current reference
   // weighted volumes (detached points keep G = 0): at set-up and after re-referencing.
   void set_stabilization(const Stabilization& s);

@@ -4,6 +4,7 @@
 
 #include "periporo/base/error.hpp"
 #include "periporo/base/parallel.hpp"
+#include "periporo/mechanics/bond_failure.hpp"
 #include "periporo/simulation/model.hpp"
 
 namespace periporo {
@@ -36,6 +37,13 @@ bool fire_due_events(std::vector<Event>& events, Model& m, double t, double dt) 
   bool any = false;
   for (auto& e : events) {
     if (e.fired || e.time > t + 1e-9 * dt) continue;
+    if (!e.remove_region.empty()) {
+      remove_points(m, e.points);
+      m.formulation->bonds_changed(m);
+      e.fired = true;
+      any = true;
+      continue;
+    }
     if (!m.remove_boundary(e.remove_boundary))
       throw RunError(e.where + ": the event at t = " + std::to_string(e.time) + " s finds no boundary condition '" +
                      e.remove_boundary + "'");

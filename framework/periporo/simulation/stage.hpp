@@ -10,15 +10,17 @@
 // of balance by 100 % of gravity in the Sainte-Monique slope.) Outputs and checkpoints belong to the main run only.
 //
 // An event changes the scene at a given time: it removes a named boundary condition
-// (for instance the retaining support of a slope at t = 0). Events fire before the first
-// step that starts at or after their time; outputs due at that time show the state
-// before the event.
+// (for instance the retaining support of a slope at t = 0), or it removes the points of a
+// region from the body (an excavation, a toe block eroded away: mechanics/bond_failure.hpp
+// remove_points). Events fire before the first step that starts at or after their time;
+// outputs due at that time show the state before the event.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "periporo/base/types.hpp"
 #include "periporo/interfaces/integrator.hpp"
 
 namespace periporo {
@@ -48,7 +50,9 @@ struct StageReport {
 
 struct Event {
   double time = 0;
-  std::string remove_boundary;  // name of the boundary condition it removes
+  std::string remove_boundary;  // name of the boundary condition it removes, or
+  std::string remove_region;    // name of the region whose points it removes
+  std::vector<Index> points;    // that region's points
   std::string where;
   bool fired = false;
 };
