@@ -58,10 +58,14 @@ struct Configuration {
   double strength_gradient = 0;
   // How the slide starts (twelfth round). release: the retaining support of the eroded
   // slope is removed at t = 0 (the paper's trigger, the scene as shipped). toe_block: the
-  // slope stands uneroded; its support goes at t = -10 s and a damped stage lets it come
-  // to rest as a free slope; at t = 0 an event removes the toe block (the lowest
-  // `erosion` metres in front of the eroded face), which leaves the shipped geometry.
-  // toe_block_at_release: the same block and support both removed at t = 0.
+  // slope stands before the erosion (a bank of 1.5 m at the toe instead of 3 m); its
+  // support goes at t = -30 s and a damped stage of 30 s lets it come to rest as a free
+  // slope (checked at 2 %, the issue's geostatic criterion: the brittle clay's slope at
+  // rest, with 58-145 J/m of kinetic energy left, stands at 1.8 % out of balance); at
+  // t = 0 an event removes the toe block (in front of the eroded face, below `erosion`),
+  // which leaves the shipped geometry.
+  // toe_block_at_release: the same block and support both removed at t = 0. no_erosion:
+  // the slope before the erosion released at t = 0, and its toe block kept.
   std::string trigger = "release";
 };
 
@@ -289,11 +293,19 @@ std::vector<Configuration> make_configurations() {
        {"parameters.dx=1.5"}, 0, 0, 0, 50, 2.5, 1, false, 0, "toe_block"},
       {"toe_block_at_release_dx1.5", "yielding, the toe block and the support removed together at t = 0, at dx = 1.5 m",
        {"parameters.dx=1.5"}, 0, 0, 0, 50, 2.5, 1, false, 0, "toe_block_at_release"},
+      {"no_erosion_dx1.5", "yielding before the erosion (the 1.5 m bank of toe_block), released at t = 0, at dx = 1.5 m",
+       {"parameters.dx=1.5"}, 0, 0, 0, 50, 2.5, 1, false, 0, "no_erosion"},
+      {"no_erosion", "no_erosion at dx = 0.75 m", {}, 0, 0, 0, 50, 2.5, 1, false, 0, "no_erosion"},
+      {"toe_block_at_release", "toe_block_at_release at dx = 0.75 m", {}, 0, 0, 0, 50, 2.5, 1, false, 0,
+       "toe_block_at_release"},
       {"toe_block", "toe_block at dx = 0.75 m", {}, 0, 0, 0, 50, 2.5, 1, false, 0, "toe_block"},
+      {"toe_block_dx0.5", "toe_block at dx = 0.5 m", {"parameters.dx=0.5"}, 0, 0, 0, 50, 2.5, 1, false, 0, "toe_block"},
       {"toe_block_slip3_dx1.5", "toe_block with the clay softening to c_r over 3 m of slip, at dx = 1.5 m",
        {"parameters.dx=1.5"}, 0, 3.0, 0, 50, 2.5, 1, false, 0, "toe_block"},
       {"toe_block_gradient_slip3_dx1.5", "toe_block_slip3 with the strength growing with depth, at dx = 1.5 m",
        {"parameters.dx=1.5"}, 0, 3.0, 0, 50, 2.5, 1, false, 1036, "toe_block"},
+      {"no_erosion_slip3_dx1.5", "no_erosion with the clay softening to c_r over 3 m of slip, at dx = 1.5 m",
+       {"parameters.dx=1.5"}, 0, 3.0, 0, 50, 2.5, 1, false, 0, "no_erosion"},
       {"toe_block_slip3", "toe_block_slip3 at dx = 0.75 m", {}, 0, 3.0, 0, 50, 2.5, 1, false, 0, "toe_block"},
       // (Not named "points_...": a row whose name holds "point" gets the point formulation.)
       {"ends_failure0.05_dx1.5", "the points' volume, bond failure (s_c = 0.05) and contact, at dx = 1.5 m",
@@ -354,28 +366,35 @@ void replace_in(std::string& xml, const std::string& from, const std::string& to
   xml.replace(at, from.size(), to);
 }
 
-// The toe-block trigger: the slope uneroded (its face straight down to the toe level), the
-// retaining support on that whole face, and the block in front of the eroded face, the
-// lowest `erosion` metres, removed by an event; after it the geometry is the shipped one.
+// The toe-block trigger: the slope before the erosion, with the retaining support on its
+// whole face, and the block in front of the eroded face, up to `erosion` metres above the
+// toe level, removed by an event; after it the geometry is the shipped one. Before the
+// erosion the face ends in a vertical bank 1.5 m high (not at the toe level: a face
+// meeting the base at 24 deg ends in a sliver whose tip points have bonds in one
+// direction only, a singular shape tensor at dx = 1.5).
 void with_toe_block(std::string& xml, const Configuration& c) {
   if (c.saturated) throw std::runtime_error("the toe block is built for the dry scene only (the saturated scene's "
                                             "initial pore pressure follows the eroded face)");
-  const std::string foot = "${crest + H / tan(angle*deg)}";
-  replace_in(xml, "${face_foot} ${below_toe}
-                       ${face_foot} ${below_toe + erosion}",
-             foot + " ${below_toe}");
-  replace_in(xml, "${face_foot} ${below_toe + erosion}  ${face_foot} ${below_toe}"", foot + " ${below_toe}"");
-  replace_in(xml, "${face_foot} ${below_toe + erosion}  ${face_foot + 0.01} ${ground}"", foot + " ${ground}"");
+  const std::string bank = "1.5", foot = "${crest + (H - " + bank + ") / tan(angle*deg)}";
+  const std::string bank_top = "${below_toe + " + bank + "}";
+  replace_in(xml, "${face_foot} ${below_toe}\n                       ${face_foot} ${below_toe + erosion}",
+             foot + " ${below_toe}  " + foot + " " + bank_top);
+  replace_in(xml, "${face_foot} ${below_toe + erosion}  ${face_foot} ${below_toe}\"",
+             foot + " " + bank_top + "  " + foot + " ${below_toe}\"");
+  replace_in(xml, "${face_foot} ${below_toe + erosion}  ${face_foot + 0.01} ${ground}\"",
+             foot + " " + bank_top + "  ${crest + (H - " + bank + ") / tan(angle*deg) + 0.01} ${ground}\"");
   replace_in(xml, "  </regions>",
              "    <region name=\"toe_block\"><box lower=\"${face_foot} ${below_toe}\" "
              "upper=\"${front_end + 1} ${below_toe + erosion}\"/></region>\n  </regions>");
   if (c.trigger == "toe_block") {
     replace_in(xml, "  </stages>",
-               "    <stage name=\"free_slope\" re_reference=\"false\" equilibrium_tolerance=\"0.01\">\n"
-               "      <integrator type=\"explicit_newmark\" end_time=\"10\" damping=\"adaptive\"/>\n"
+               "    <stage name=\"free_slope\" re_reference=\"false\" equilibrium_tolerance=\"0.02\">\n"
+               "      <integrator type=\"explicit_newmark\" end_time=\"30\" damping=\"adaptive\"/>\n"
                "    </stage>\n  </stages>");
     replace_in(xml, "<event time=\"0\" remove_boundary=\"retaining\"/>",
-               "<event time=\"-10\" remove_boundary=\"retaining\"/>\n    <event time=\"0\" remove_region=\"toe_block\"/>");
+               "<event time=\"-30\" remove_boundary=\"retaining\"/>\n    <event time=\"0\" remove_region=\"toe_block\"/>");
+  } else if (c.trigger == "no_erosion") {
+    replace_in(xml, "    <region name=\"toe_block\"", "    <region name=\"toe_block_kept\"");
   } else if (c.trigger == "toe_block_at_release") {
     replace_in(xml, "<event time=\"0\" remove_boundary=\"retaining\"/>",
                "<event time=\"0\" remove_boundary=\"retaining\"/>\n    <event time=\"0\" remove_region=\"toe_block\"/>");

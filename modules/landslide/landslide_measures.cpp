@@ -99,7 +99,7 @@ double retrogression(const Model& m, const SlopeReference& ref, double threshold
   double x = nan;
   for (Size i = 0; i < m.point_count(); ++i) {
     const double X = along(m, m.reference_position, i);
-    if (!m.is_removed(i) && displacement_since(m, start, i) > threshold && (std::isnan(x) || X < x)) x = X;
+    if (displacement_since(m, start, i) > threshold && (std::isnan(x) || X < x)) x = X;
   }
   return ref.crest_x - x;
 }

@@ -204,8 +204,7 @@ class LandslideOutput final : public Output {
     if (!writer_) return;
     if (start_displacement_.empty()) save_start(m);
     double largest = 0;
-    for (Size i = 0; i < m.point_count(); ++i)
-      if (!m.is_removed(i)) largest = std::max(largest, displacement_since(m, start_displacement_, i));
+    for (Size i = 0; i < m.point_count(); ++i) largest = std::max(largest, displacement_since(m, start_displacement_, i));
     times_.push_back(m.time);
     kinetic_.push_back(e);
     // The farthest back the slide has reached so far: a scarp does not heal, while the

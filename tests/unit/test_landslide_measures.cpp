@@ -283,6 +283,30 @@ TEST_CASE("landslide measures: crest, front, retrogression and run-out of a latt
   CHECK(run_out(m, ref) == Approx(1.0));
 }
 
+TEST_CASE("landslide measures: points an event removed are neither ground nor front") {
+  testing::Environment env;
+  Scene scene = env.build(lattice_slope(2));
+  Model& m = scene.simulation->model;
+  const SlopeReference ref = slope_reference(m);
+  // The toe (X > 12, below 2 m) moves 1 m forward and is then removed, as an event does:
+  // the front stays where the rest of the slope is, and the ground no longer rises there.
+  m.removed.assign(m.point_count(), 0);
+  double rest_front = -1e300;
+  for (Size i = 0; i < m.point_count(); ++i) {
+    if (m.reference_position[2 * i] > 12) {
+      m.displacement[2 * i] = 1.0;
+      m.removed[i] = 1;
+    } else {
+      rest_front = std::max(rest_front, m.reference_position[2 * i] + 0.25);
+    }
+  }
+  m.update_positions();
+  CHECK(run_out(m, ref) == Approx(rest_front - ref.front_x).margin(1e-9));  // < 0: the toe is gone
+  const SurfaceProfile p = surface_profile(m, 0, 20, 0.5);
+  for (Size k = 0; k < p.height.size(); ++k)
+    if (p.x(k) > 12.5) CHECK(std::isnan(p.height[k]));  // no ground where only removed points are
+}
+
 TEST_CASE("landslide measures: the output's summary lists the stages of retrogression, by its defaults") {
   // The lattice slope (crest at 10 m, spacing 0.5, horizon 1.5 m), its points behind a
   // scarp at x_s displaced 2 m, driven by hand through the output every 0.1 s: x_s steps

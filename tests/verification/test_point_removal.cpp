@@ -24,6 +24,9 @@ const double g = 9.81, rho = 1000, cut = 2.0;  // the column's top is at 4 m; it
 // A plane-strain column 1 m wide from y = -0.7 to 4 m on a fixed base (y < 0), rollers on
 // the sides, K0 = 0.5 initial stress. A damped stage from t = -3 s; at t = -2 s the points
 // above y = 2 m are removed; the stage must end at rest (out of balance below 1e-4).
+// Short-range contact at r_c = 0.95 dx (an intact lattice feels none): the column
+// rebounds by 1.2 cm once unloaded, into the reach of the removed row above the cut,
+// which must repel nothing.
 std::string cut_column(const std::string& correspondence, const std::string& checkpoint = "",
                        const std::string& end_time = "0.01") {
   const std::string extra =
@@ -41,6 +44,7 @@ std::string cut_column(const std::string& correspondence, const std::string& che
       "  <boundary type=\"prescribed_displacement\" region=\"base\" component=\"y\" value=\"0\"/>\n"
       "  <boundary type=\"prescribed_displacement\" region=\"base\" component=\"x\" value=\"0\"/>\n"
       "  <boundary type=\"prescribed_displacement\" region=\"sides\" component=\"x\" value=\"0\"/>\n"
+      "  <boundary type=\"short_range_contact\" region=\"all\" radius=\"0.095\"/>\n"
       "</boundary_conditions>\n"
       "<events><event time=\"-2\" remove_region=\"top\"/></events>\n" + checkpoint;
   std::map<std::string, std::string> values = {{"lower", "0 -0.7"}, {"upper", "1 4"}, {"end_time", end_time},
@@ -156,6 +160,9 @@ TEST_CASE("events: a removal names one known region, not the whole body, once") 
                     Catch::Contains("would remove the whole body"));
   CHECK_THROWS_WITH(env.build(with("remove_region=\"top\"", "remove_region=\"top\" remove_boundary=\"x\"")),
                     Catch::Contains("takes one of remove_boundary") && Catch::Contains("test.xml:"));
+  // The sub-family gradient cannot lose bonds (docs/theory.md 3.8).
+  CHECK_THROWS_WITH(env.build(cut_column("type=\"bond_associated\" gradient=\"sub_family\"")),
+                    Catch::Contains("does not take <bond_failure> or an <event> that removes points"));
   CHECK_THROWS_WITH(env.build(with("<event time=\"-2\" remove_region=\"top\"/>", "<event time=\"-2\"/>")),
                     Catch::Contains("takes one of remove_boundary"));
   CHECK_THROWS_WITH(env.build(with("<event time=\"-2\" remove_region=\"top\"/>",

@@ -5,7 +5,9 @@
      lattice's Morton order (cells x < 32), b in the second: on 2 ranks each rank owns one
      block. The gap (0.8 m) is wider than the ghost layer (2 bond cutoffs, 0.3 m), so the
      points that touch across it are not ghosts of each other's ranks: each rank must find
-     them by their current positions. -->
+     them by their current positions. At 0.05 s an event removes a patch of block b's
+     face (mechanics/bond_failure.hpp remove_points): every rank breaks its bonds, and
+     block a then meets the rest of b, the removed points repelling nothing. -->
 <periporo dimension="2" title="two blocks collide through contact">
   <plugins>
     <plugin name="elastic"/>
@@ -23,6 +25,7 @@
   <regions>
     <region name="a"><box lower="-1 -1" upper="1.2 2"/></region>
     <region name="b"><box lower="1.2 -1" upper="3 2"/></region>
+    <region name="b_face"><box lower="1.5 0.3" upper="1.75 0.5"/></region>
   </regions>
   <integrator type="explicit_newmark" time_step="auto" safety_factor="0.5" end_time="0.2"/>
   <boundary_conditions>
@@ -34,7 +37,7 @@
          keeps the contact within the time step. -->
     <boundary type="short_range_contact" region="all" radius="0.095" stiffness_factor="2"/>
   </boundary_conditions>
-  <events><event time="0.01" remove_boundary="push"/></events>
+  <events><event time="0.01" remove_boundary="push"/><event time="0.05" remove_region="b_face"/></events>
   <outputs>
     <output type="region_history" region="a" every_steps="10"/>
     <output type="region_history" region="b" every_steps="10"/>
