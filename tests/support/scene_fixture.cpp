@@ -48,6 +48,15 @@ std::string two_material_scene(const std::string& correspondence) {
          "  <integrator type=\"explicit_newmark\" time_step=\"auto\" end_time=\"0\"/>\n</periporo>\n";
 }
 
+ColumnSupports column_supports() {
+  return {"  <region name=\"base\"><box lower=\"-1 -1\" upper=\"2 0\"/></region>\n"
+          "  <region name=\"sides\"><union><box lower=\"-1 -1\" upper=\"0.1 5\"/><box lower=\"0.9 -1\" upper=\"2 5\"/></union></region>\n",
+          "  <boundary type=\"body_force\" region=\"all\" acceleration=\"0 -9.81\"/>\n"
+          "  <boundary type=\"prescribed_displacement\" region=\"base\" component=\"y\" value=\"0\"/>\n"
+          "  <boundary type=\"prescribed_displacement\" region=\"base\" component=\"x\" value=\"0\"/>\n"
+          "  <boundary type=\"prescribed_displacement\" region=\"sides\" component=\"x\" value=\"0\"/>\n"};
+}
+
 bool is_interior(const Model& m, Index i, double margin, const Vec3& lower, const Vec3& upper) {
   const Vec3 X = m.point_vector(m.reference_position, i);
   for (int d = 0; d < m.dimension; ++d)

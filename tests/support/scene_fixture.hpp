@@ -32,6 +32,15 @@ std::string block_scene(int dimension, const std::map<std::string, std::string>&
 // `correspondence` (a <correspondence> or <stabilization> element, with its newline).
 std::string two_material_scene(const std::string& correspondence);
 
+// A plane-strain column 1 m wide on a fixed base (the points below y = 0) with rollers on
+// its sides, under gravity: the <region> elements "base" and "sides" (for inside
+// <regions>) and the body force, fixed base and roller conditions (for inside
+// <boundary_conditions>), each line ending in a newline.
+struct ColumnSupports {
+  std::string regions, boundaries;
+};
+ColumnSupports column_supports();
+
 // Points whose whole horizon, and their neighbours' horizons, lie inside the block:
 // at least `margin` from every face of [lower, upper].
 bool is_interior(const Model& m, Index i, double margin, const Vec3& lower, const Vec3& upper);

@@ -29,21 +29,16 @@ const double g = 9.81, rho = 1000, cut = 2.0;  // the column's top is at 4 m; it
 // which must repel nothing.
 std::string cut_column(const std::string& correspondence, const std::string& checkpoint = "",
                        const std::string& end_time = "0.01") {
+  const testing::ColumnSupports column = testing::column_supports();
   const std::string extra =
-      "<regions>\n"
-      "  <region name=\"base\"><box lower=\"-1 -1\" upper=\"2 0\"/></region>\n"
-      "  <region name=\"sides\"><union><box lower=\"-1 -1\" upper=\"0.1 5\"/><box lower=\"0.9 -1\" upper=\"2 5\"/></union></region>\n"
+      "<regions>\n" + column.regions +
       "  <region name=\"top\"><box lower=\"-1 2\" upper=\"2 5\"/></region>\n"
       "</regions>\n"
       "<initial_stress type=\"geostatic\" surface=\"4\" K0=\"0.5\" region=\"all\"/>\n"
       "<stages><stage name=\"settle\" equilibrium_tolerance=\"1e-4\">\n"
       "  <integrator type=\"explicit_newmark\" end_time=\"3\" damping=\"adaptive\"/>\n"
       "</stage></stages>\n"
-      "<boundary_conditions>\n"
-      "  <boundary type=\"body_force\" region=\"all\" acceleration=\"0 -9.81\"/>\n"
-      "  <boundary type=\"prescribed_displacement\" region=\"base\" component=\"y\" value=\"0\"/>\n"
-      "  <boundary type=\"prescribed_displacement\" region=\"base\" component=\"x\" value=\"0\"/>\n"
-      "  <boundary type=\"prescribed_displacement\" region=\"sides\" component=\"x\" value=\"0\"/>\n"
+      "<boundary_conditions>\n" + column.boundaries +
       "  <boundary type=\"short_range_contact\" region=\"all\" radius=\"0.095\"/>\n"
       "</boundary_conditions>\n"
       "<events><event time=\"-2\" remove_region=\"top\"/></events>\n" + checkpoint;

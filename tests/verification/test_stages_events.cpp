@@ -107,21 +107,14 @@ namespace {
 // A plane-strain column 1 m wide, 4 m high, on a fixed base with rollers on the sides,
 // K0 = 0.5 initial stress, equilibrated by a damped stage before t = 0.
 std::string column_with_stage(const std::string& tolerance) {
+  const testing::ColumnSupports column = testing::column_supports();
   const std::string extra =
-      "<regions>\n"
-      "  <region name=\"base\"><box lower=\"-1 -1\" upper=\"2 0\"/></region>\n"
-      "  <region name=\"sides\"><union><box lower=\"-1 -1\" upper=\"0.1 5\"/><box lower=\"0.9 -1\" upper=\"2 5\"/></union></region>\n"
-      "</regions>\n"
+      "<regions>\n" + column.regions + "</regions>\n"
       "<initial_stress type=\"geostatic\" surface=\"4\" K0=\"0.5\" region=\"all\"/>\n"
       "<stages><stage name=\"settle\" equilibrium_tolerance=\"" + tolerance + "\">\n"
       "  <integrator type=\"explicit_newmark\" end_time=\"2\" damping=\"adaptive\"/>\n"
       "</stage></stages>\n"
-      "<boundary_conditions>\n"
-      "  <boundary type=\"body_force\" region=\"all\" acceleration=\"0 -9.81\"/>\n"
-      "  <boundary type=\"prescribed_displacement\" region=\"base\" component=\"y\" value=\"0\"/>\n"
-      "  <boundary type=\"prescribed_displacement\" region=\"base\" component=\"x\" value=\"0\"/>\n"
-      "  <boundary type=\"prescribed_displacement\" region=\"sides\" component=\"x\" value=\"0\"/>\n"
-      "</boundary_conditions>\n"
+      "<boundary_conditions>\n" + column.boundaries + "</boundary_conditions>\n"
       "<outputs><output type=\"region_history\" region=\"base\" every_steps=\"1\"/></outputs>\n";
   return testing::block_scene(2, {{"lower", "0 -0.7"}, {"upper", "1 4"}, {"stabilization", "0.5"},
                                   {"end_time", "0.01"}, {"shear", "1e6"}, {"bulk", "2e6"},
