@@ -231,7 +231,7 @@ ParameterSchema event() {
       .optional();
   s.string("remove_region", "Name of a region whose points it takes out of the body (an excavation, a toe block "
                             "eroded away): all their bonds break, they stay where they were and carry nothing, "
-                            "and contact, the landslide measures and the ground profile skip them. The output "
+                            "and contact and the landslide measures' ground profile and front skip them. The output "
                             "field 'removed' marks them. Give this or remove_boundary.")
       .optional();
   return s;

@@ -93,8 +93,8 @@ class Model {
   Size broken_bonds = 0;       // bond directions broken so far
   std::vector<char> detached;  // with bond failure: points left without a usable family
   // Points taken out of the body by an event (mechanics/bond_failure.hpp remove_points):
-  // no bonds, no force, no motion; contact, the landslide measures and the ground skip
-  // them. Empty until an event removes some.
+  // no bonds, no force, no motion; contact and the landslide measures' ground profile
+  // and front skip them. Empty until an event removes some.
   std::vector<char> removed;
 
   // -- per point, `dimension` components each --
