@@ -6,6 +6,7 @@
 #include "periporo/base/multiversion.hpp"
 #include "periporo/base/tensor.hpp"
 #include "periporo/constitutive/hencky.hpp"
+#include "periporo/constitutive/plane_strain.hpp"
 
 namespace periporo::drucker_prager {
 
@@ -19,26 +20,66 @@ Parameters local_parameters(const Parameters& p, const double* s) {
   return s[strength] == 1.0 ? p : p.with_strength_factor(s[strength]);
 }
 
+// Writes the step's end of the return into the state: zeta, ln J^p and the yielded flag.
+PERIPORO_ALWAYS_INLINE void store_return(const ReturnResult& r, double* s) {
+  s[zeta] += r.plastic_multiplier;
+  s[volumetric] += r.plastic_volumetric;
+  s[yielded] = r.kind == Return::elastic ? 0.0 : 1.0;
+}
+
+// docs/theory.md 4.2: f = F F_old^-1, trial b^e = f b^e f^T, the return on its principal
+// log strains, b^e and tau assembled on the trial axes, P = tau F^-T.
+PERIPORO_ALWAYS_INLINE void update_point(const Mat3& F, const Mat3& F_old, double* s, const Parameters& p,
+                                         double dt, Mat3& P) {
+  const Mat3 f = F * F_old.inverse();  // relative deformation gradient
+  Mat3 trial = f * load_be(s) * f.transpose();
+  trial = 0.5 * (trial + trial.transpose());
+  const hencky::Principal pr = hencky::decompose(trial);
+  const ReturnResult r = return_map(pr.log_strain, s[zeta], p, dt);
+  // An elastic step keeps the trial b^e as it is (no exponentials: most integration
+  // points of a run, and most bonds, are elastic).
+  store_be(r.kind == Return::elastic ? trial
+                                     : hencky::assemble((2.0 * r.elastic_log_strain).array().exp().matrix(), pr.axes),
+           s);
+  store_return(r, s);
+  P = hencky::assemble(r.kirchhoff, pr.axes) * F.inverse().transpose();
+}
+
+// The same update in plane strain, on the in-plane blocks (docs/theory.md 4.6).
+PERIPORO_ALWAYS_INLINE void update_point_plane(const Mat3& F, const Mat3& F_old, double* s, const Parameters& p,
+                                               double dt, Mat3& P) {
+  const plane_strain::Block F_new = plane_strain::block(F), previous = plane_strain::block(F_old);
+  const plane_strain::Block f{F_new.in_plane * previous.in_plane.inverse(), F_new.zz / previous.zz};
+  const plane_strain::Symmetric trial =
+      plane_strain::push_forward(f, {s[be_xx], s[be_yy], s[be_xy], s[be_zz]});
+  const plane_strain::Principal pr = plane_strain::principal(trial);
+  const ReturnResult r = return_map(0.5 * pr.values.array().log().matrix(), s[zeta], p, dt);
+  const plane_strain::Symmetric be =
+      r.kind == Return::elastic ? trial
+                                : plane_strain::assemble((2.0 * r.elastic_log_strain).array().exp().matrix(), pr);
+  s[be_xx] = be.xx;
+  s[be_yy] = be.yy;
+  s[be_zz] = be.zz;
+  s[be_xy] = be.xy;
+  store_return(r, s);
+  P = plane_strain::first_piola(plane_strain::assemble(r.kirchhoff, pr), F_new);
+}
+
+bool is_plane(const Mat3& F, const Mat3& F_old, const double* s) {
+  return plane_strain::is_block_diagonal(F) && plane_strain::is_block_diagonal(F_old) && s[be_yz] == 0 &&
+         s[be_xz] == 0;
+}
+
 PERIPORO_MULTIVERSION void update_batch(const StressUpdate& batch, const Parameters& material) {
   for (Size k = 0; k < batch.count; ++k) {
     const Index i = batch.points[k];
     double* s = batch.state + k * batch.state_stride;
     const Parameters p = local_parameters(material, s);
-    const Mat3& F = batch.F_new[i];
-    const Mat3 f = F * batch.F_old[i].inverse();  // relative deformation gradient
-    Mat3 trial = f * load_be(s) * f.transpose();
-    trial = 0.5 * (trial + trial.transpose());
-    const hencky::Principal pr = hencky::decompose(trial);
-    const ReturnResult r = return_map(pr.log_strain, s[zeta], p, batch.dt);
-    // An elastic step keeps the trial b^e as it is (no exponentials: most integration
-    // points of a run, and most bonds, are elastic).
-    store_be(r.kind == Return::elastic ? trial
-                                       : hencky::assemble((2.0 * r.elastic_log_strain).array().exp().matrix(), pr.axes),
-             s);
-    s[zeta] += r.plastic_multiplier;
-    s[volumetric] += r.plastic_volumetric;
-    s[yielded] = r.kind == Return::elastic ? 0.0 : 1.0;
-    batch.P[i] = hencky::assemble(r.kirchhoff, pr.axes) * F.inverse().transpose();
+    const Mat3 &F = batch.F_new[i], &F_old = batch.F_old[i];
+    if (is_plane(F, F_old, s))
+      update_point_plane(F, F_old, s, p, batch.dt, batch.P[i]);
+    else
+      update_point(F, F_old, s, p, batch.dt, batch.P[i]);
   }
 }
 

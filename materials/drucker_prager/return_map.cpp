@@ -10,21 +10,6 @@ namespace periporo::drucker_prager {
 
 namespace {
 
-struct Trial {
-  Vec3 tau;
-  double p, q;
-  Vec3 s;
-};
-
-Trial trial_state(const Vec3& eps, const ElasticModuli& e) {
-  Trial t;
-  t.tau = hencky::principal_kirchhoff(eps, e);
-  t.p = t.tau.mean();
-  t.s = t.tau - Vec3::Constant(t.p);
-  t.q = std::sqrt(1.5) * t.s.norm();
-  return t;
-}
-
 // Plastic multiplier of the return to the cone with the deviatoric direction frozen at
 // the trial value; the consistency equation is piecewise linear in the multiplier.
 double cone_multiplier(const Trial& t, double zeta, const Parameters& p) {
@@ -116,19 +101,7 @@ ReturnResult apex_return(const Trial& t, double zeta, const Parameters& p, doubl
 
 }  // namespace
 
-ReturnResult return_map(const Vec3& eps, double zeta, const Parameters& p, double dt) {
-  const Trial t = trial_state(eps, p.elastic);
-  const double c = p.cohesion(zeta);
-  const double f = t.q + p.a1 * t.p - p.a2 * c;
-  // A relative tolerance keeps round-off (say, of a rotated state already on the cone)
-  // from producing spurious plastic flow.
-  const double tolerance = 1e-10 * (t.q + std::abs(p.a1 * t.p) + p.a2 * c);
-  if (f <= tolerance) {
-    ReturnResult r;
-    r.elastic_log_strain = eps;
-    r.kirchhoff = t.tau;
-    return r;
-  }
+ReturnResult plastic_return(const Vec3& eps, const Trial& t, double zeta, const Parameters& p, double dt) {
   if (t.q > 0) {
     if (p.rate_dependent() && dt > 0) {
       const double dg = rate_dependent_cone_multiplier(t, zeta, p, dt);

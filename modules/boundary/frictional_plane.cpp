@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "periporo/base/parallel.hpp"
 #include "periporo/base/registry.hpp"
 #include "periporo/interfaces/boundary_condition.hpp"
 #include "periporo/simulation/model.hpp"
@@ -96,32 +97,36 @@ class FrictionalPlane final : public BoundaryCondition {
   // back the tangential drift dt * (removed tangential velocity). The velocity changes of
   // both corrections of a step, times the points' masses, are the impulse of the plane.
   void correct(Model& m, double dt) const {
-    const Size D = static_cast<Size>(dimension_);
     impulse_.resize(m.point_count(), Vec3::Zero());
-    if (dt > 0) {  // the first correction of a step
-      step_ = dt;
-      for (Index i : points_) impulse_[static_cast<Size>(i)] = Vec3::Zero();
+    if (dt > 0) step_ = dt;  // the first correction of a step
+    // Each point changes only its own entries: a parallel loop (the plane often holds
+    // every point of the body, region="all").
+    parallel_for_chunks(points_.size(), [&](Size begin, Size end) {
+      for (Size k = begin; k < end; ++k) correct_point(m, points_[k], dt);
+    });
+  }
+
+  void correct_point(Model& m, Index i, double dt) const {
+    const Size D = static_cast<Size>(dimension_);
+    if (dt > 0) impulse_[static_cast<Size>(i)] = Vec3::Zero();
+    const double gap = this->gap(m, i);
+    if (gap > tolerance_) return;
+    Vec3 u = m.point_vector(m.displacement, i);
+    if (gap < 0 && dt > 0) u -= gap * normal_;  // back onto the plane
+    Vec3 v = m.point_vector(m.velocity, i);
+    const double vn = v.dot(normal_);
+    if (vn < 0) {
+      const Vec3 tangential = v - vn * normal_;
+      const double slip = tangential.norm();
+      const double bound = friction_at(u) * (-vn);
+      const Vec3 kept = tangential * (slip > bound ? (slip - bound) / slip : 0.0);
+      u -= dt * (tangential - kept);
+      impulse_[static_cast<Size>(i)] += (m.density[static_cast<Size>(i)] * m.volume[static_cast<Size>(i)]) * (kept - v);
+      v = kept;
     }
-    for (Index i : points_) {
-      const double gap = this->gap(m, i);
-      if (gap > tolerance_) continue;
-      Vec3 u = m.point_vector(m.displacement, i);
-      if (gap < 0 && dt > 0) u -= gap * normal_;  // back onto the plane
-      Vec3 v = m.point_vector(m.velocity, i);
-      const double vn = v.dot(normal_);
-      if (vn < 0) {
-        const Vec3 tangential = v - vn * normal_;
-        const double slip = tangential.norm();
-        const double bound = friction_at(u) * (-vn);
-        const Vec3 kept = tangential * (slip > bound ? (slip - bound) / slip : 0.0);
-        u -= dt * (tangential - kept);
-        impulse_[static_cast<Size>(i)] += (m.density[static_cast<Size>(i)] * m.volume[static_cast<Size>(i)]) * (kept - v);
-        v = kept;
-      }
-      for (Size d = 0; d < D; ++d) {
-        m.displacement[D * i + d] = u[static_cast<Eigen::Index>(d)];
-        m.velocity[D * i + d] = v[static_cast<Eigen::Index>(d)];
-      }
+    for (Size d = 0; d < D; ++d) {
+      m.displacement[D * i + d] = u[static_cast<Eigen::Index>(d)];
+      m.velocity[D * i + d] = v[static_cast<Eigen::Index>(d)];
     }
   }
 

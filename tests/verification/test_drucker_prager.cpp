@@ -240,6 +240,70 @@ TEST_CASE("rigid rotation of a prestressed and of a yielded state rotates the st
   }
 }
 
+// The update takes a block-diagonal path (F and b^e without out-of-plane shear: plane
+// strain, and any loading along fixed axes; docs/theory.md 4.6) and a general 3x3 one.
+// The same history in a frame whose axes are permuted (x, y, z) -> (x, -z, y) is no longer
+// block diagonal in the (xy | z) split, so it runs the general path; an isotropic model
+// must give the permuted stress and the same internal variables. The path: a prestress,
+// in-plane shear with compression to the softening cone and across the residual floor,
+// an out-of-plane stretch, elastic unloading, then in-plane extension to the apex.
+TEST_CASE("the block-diagonal update agrees with the general one in a permuted frame") {
+  auto attributes = paper_soil("outer_cone");
+  attributes["softening_modulus"] = "-2e5";  // c_r after zeta = 0.06, within the path
+  auto model = dp(attributes);
+  MaterialPoint plane(*model), general(*model);
+  consolidate(plane, {true, true, true});
+  consolidate(general, {true, true, true});
+  Mat3 Q;
+  Q << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // exact: no rounding in Q F Q^T
+  const Mat3 F0 = plane.deformation_gradient();
+  double worst = 0, worst_state = 0;
+  int plastic = 0, residual = 0, elastic_after_yield = 0;
+  bool apex = false;
+  auto compare = [&](const Mat3& F) {
+    const Mat3& P = plane.step(F);
+    const Mat3& P_general = general.step(Q * F * Q.transpose());
+    worst = std::max(worst, (P_general - Q * P * Q.transpose()).norm() / P.norm());
+    worst_state = std::max({worst_state, std::abs(zeta_of(general) - zeta_of(plane)),
+                            std::abs(volumetric_of(general) - volumetric_of(plane)),
+                            (be_of(general) - Q * be_of(plane) * Q.transpose()).norm()});
+    const bool yielded = plane.outputs()[4] == 1.0;
+    CHECK(general.outputs()[4] == plane.outputs()[4]);
+    plastic += yielded;
+    elastic_after_yield += !yielded && plastic > 0;
+    residual += plane.outputs()[3] == 8e3;
+    apex = apex || (yielded && von_mises(plane.kirchhoff_stress()) < 1e-9 * p0);
+  };
+  Mat3 G = Mat3::Identity();
+  for (int n = 1; n <= 300; ++n) {  // shear with compression, and a stretch along z
+    G(0, 1) = 0.002 * n;
+    G(1, 1) = 1 - 0.0002 * n;
+    G(2, 2) = 1 + 0.0001 * n;
+    compare(G * F0);
+  }
+  const Mat3 G_yielded = G;
+  for (int n = 1; n <= 5; ++n) {  // unloading: elastic
+    G(0, 1) = G_yielded(0, 1) - 0.0005 * n;
+    compare(G * F0);
+  }
+  for (int n = 1; n <= 100; ++n) {  // in-plane extension to the apex
+    G(0, 0) = 1 + 0.004 * n;
+    G(1, 1) = G_yielded(1, 1) + 0.004 * n;
+    compare(G * F0);
+  }
+  INFO("worst relative stress difference " << worst << ", worst state difference " << worst_state << "; "
+       << plastic << " plastic steps, " << residual << " at the residual cohesion");
+  // Round-off: each step's b^e carries the last step's, and 405 steps of the two paths'
+  // different rounding leave 1.5e-12 of the stress (measured); a wrong term of either
+  // path shows at the size of the strain increment, 1e-4 or more.
+  CHECK(worst < 1e-11);
+  CHECK(worst_state < 1e-11);
+  CHECK(plastic > 100);
+  CHECK(residual > 10);
+  CHECK(elastic_after_yield > 0);
+  CHECK(apex);
+}
+
 TEST_CASE("softening per unit plastic slip: the shear stress against the slip is the closed form for any band width") {
   // Tresca (a1 = a3 = 0, a2 = sqrt 3) in pure shear, log strains (e, -e, 0): J = 1, the
   // shear stress on the 45 deg planes is tau = (tau_xx - tau_yy)/2 = 2 G e^e, and the

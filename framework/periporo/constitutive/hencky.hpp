@@ -55,9 +55,11 @@ inline Principal decompose(const Mat3& b) {
   return p;
 }
 
+// (A multiplication by 1/3, not a division: this is on the dependent chain of every
+// integration point's update.)
 inline Vec3 principal_kirchhoff(const Vec3& eps, const ElasticModuli& e) {
   const double ev = eps.sum();
-  return (e.bulk * ev - 2.0 * e.shear * ev / 3.0) * Vec3::Ones() + 2.0 * e.shear * eps;
+  return (e.bulk * ev - 2.0 * e.shear * ev * (1.0 / 3.0)) * Vec3::Ones() + 2.0 * e.shear * eps;
 }
 
 inline double energy(const Vec3& eps, const ElasticModuli& e) {

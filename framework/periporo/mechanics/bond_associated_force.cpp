@@ -15,13 +15,13 @@ template <int D>
 std::pair<Mat<D>, Mat<D>> conjugate_stresses(const Mat<D>& P, const BondKinematics<D>& k, double share) {
   if (share == 0.0) return {P, Mat<D>::Zero()};
   // F* = phi F_b, phi = (Jbar/J_b)^(a/D): dpsi = phi P:dF_b + (a phi/D)(P:F_b)(Fbar^-T:dFbar - F_b^-T:dF_b).
-  const double phi = std::pow(k.average.determinant() / k.bond.determinant(), share / D);
+  const double phi = volume_factor<D>(k.average.determinant() / k.bond.determinant(), share);
   const double work = share * (P.array() * k.bond.array()).sum() / D;  // a (P:F_b)/D
   return {phi * (P - work * k.bond.inverse().transpose()), phi * work * k.average.inverse().transpose()};
 }
 
-// The bond alone: with the bond's own volume the conjugate stress is P itself and only
-// the reference bond vector is needed, not the gradients.
+// The bond alone: with share 0 the conjugate stress is P itself and only the reference
+// bond vector is needed, not the gradients.
 template <int D>
 BondKinematics<D> reference_bond(const Model& m, Size p) {
   const auto& b = m.bond_integration;
@@ -38,7 +38,10 @@ void pair_terms(Model& m, BondVolume volume) {
   b.pair_force.resize(b.pair_count() * D);
   parallel_for_chunks(b.pair_count(), [&](Size begin, Size end) {
     for (Size p = begin; p < end; ++p) {
-      const BondKinematics<D> k = volume == BondVolume::bond ? reference_bond<D>(m, p) : bond_kinematics<D>(m, p);
+      // A pair that takes no volume change from its ends (share 0: the bond's own volume,
+      // or a pair where the clay does not yield) needs only its reference bond.
+      const double share = volume_share(b, p, volume);
+      const BondKinematics<D> k = share == 0.0 ? reference_bond<D>(m, p) : bond_kinematics<D>(m, p);
       const double xi2 = k.xi.squaredNorm();
       const Mat<D> transverse = Mat<D>::Identity() - k.xi * k.xi.transpose() / xi2;
       Mat<D> A = Mat<D>::Zero();
@@ -47,7 +50,7 @@ void pair_terms(Model& m, BondVolume volume) {
         const double c = b.weight[q];
         if (c == 0.0) continue;  // a broken bond: its F was frozen, its stress does not act
         const auto [to_bond, to_average] =
-            conjugate_stresses<D>(b.piola_stress[q].template topLeftCorner<D, D>(), k, volume_share(b, p, volume));
+            conjugate_stresses<D>(b.piola_stress[q].template topLeftCorner<D, D>(), k, share);
         A.noalias() += c * (to_bond * transverse + to_average);
         t.noalias() += (c / xi2) * (to_bond * k.xi);
       }

@@ -79,7 +79,7 @@ void gradients(Model& m, BondVolume volume, const std::vector<double>& previous_
       if (share > 0.0 && !bad) {
         const double Jbar = k.average.determinant();
         bad = !(Jbar > 0.0);
-        F *= std::pow(Jbar / J, share / D);
+        F *= volume_factor<D>(Jbar / J, share);
       }
       if (bad) record_lowest(first_bad, p);
       store_pair_gradient<D>(b, p, F);

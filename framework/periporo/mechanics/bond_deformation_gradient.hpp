@@ -14,6 +14,8 @@
 // a_p carries the factor 1 - max(d_i, d_j), d the damage (theory 3.3a).
 #pragma once
 
+#include <cmath>
+
 #include "periporo/base/types.hpp"
 #include "periporo/discretization/bond_integration.hpp"
 
@@ -22,6 +24,15 @@ namespace periporo {
 class Model;
 
 enum class BondVolume { bond, points, yielding };
+
+// phi = (det Fbar / det F_b)^(a/D), the factor that gives F_b the share a of its ends'
+// volume change: F*_b = phi F_b. Where the clay flows a = 1, and a square or cube root
+// replaces the power (a ninth of a slide's step was spent in pow).
+template <int D>
+double volume_factor(double ratio, double share) {
+  if (share == 1.0) return D == 2 ? std::sqrt(ratio) : std::cbrt(ratio);
+  return std::pow(ratio, share / D);
+}
 
 // Fbar and F_b of pair p from the point gradients and positions (in-plane block).
 template <int D>

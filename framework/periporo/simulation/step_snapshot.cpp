@@ -1,5 +1,6 @@
 #include "periporo/simulation/step_snapshot.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <sstream>
@@ -9,6 +10,31 @@
 #include "periporo/distributed/first_bad_point.hpp"
 
 namespace periporo {
+
+namespace {
+
+// to = from, split over the threads. The integration points' material states are the
+// largest array a step writes (16 doubles per bond pair with Drucker-Prager on bonds: 18 MB
+// in the Sainte-Monique slope at dx = 0.75); copied on one thread, they took a seventh of
+// the step's wall time on two (docs/performance.md). Chunks of 16 384 doubles (128 kB):
+// a task's overhead is a few microseconds against tens for its copy.
+void copy_state(const std::vector<double>& from, std::vector<double>& to) {
+  constexpr Size serial_below = Size(1) << 14;
+  to.resize(from.size());
+  if (from.size() < serial_below) {
+    std::copy(from.begin(), from.end(), to.begin());
+    return;
+  }
+  parallel_for_chunks(
+      from.size(),
+      [&](Size begin, Size end) {
+        std::copy(from.begin() + std::ptrdiff_t(begin), from.begin() + std::ptrdiff_t(end),
+                  to.begin() + std::ptrdiff_t(begin));
+      },
+      serial_below);
+}
+
+}  // namespace
 
 void StepSnapshot::save(Model& m) {
   displacement_ = m.displacement;
@@ -21,7 +47,7 @@ void StepSnapshot::save(Model& m) {
   previous_deformation_gradient_ = m.previous_deformation_gradient;
   piola_stress_ = m.piola_stress;
   material_states_.resize(m.materials.size());
-  for (std::size_t k = 0; k < m.materials.size(); ++k) material_states_[k] = m.materials[k].state;
+  for (std::size_t k = 0; k < m.materials.size(); ++k) copy_state(m.materials[k].state, material_states_[k]);
   for (const auto& [name, field] : m.extra_fields)
     if (field.state) field_states_[name] = field.values;
   if (m.bond_failure.critical_stretch > 0) {
@@ -57,7 +83,7 @@ void StepSnapshot::restore(Model& m) {
   m.deformation_gradient = deformation_gradient_;
   m.previous_deformation_gradient = previous_deformation_gradient_;
   m.piola_stress = piola_stress_;
-  for (std::size_t k = 0; k < m.materials.size(); ++k) m.materials[k].state = material_states_[k];
+  for (std::size_t k = 0; k < m.materials.size(); ++k) copy_state(material_states_[k], m.materials[k].state);
   for (const auto& [name, values] : field_states_) m.extra_fields.at(name).values = values;
   if (m.bond_failure.critical_stretch > 0) {
     m.bonds.weight = bond_weight_;
