@@ -98,6 +98,47 @@ TEST_CASE("an unstable bond-associated run keeps exactly the state of its last g
   CHECK(a.point_P == b.point_P);
 }
 
+TEST_CASE("a run stopped by the speed bound after its stress update keeps the material state of its last good step") {
+  // An inverted bond stops a step before the stress update; the speed bound stops it
+  // after, when every integration point's state has already been written: the snapshot
+  // must put the states back. The block settles under gravity on its fixed base, and
+  // its points pass max_speed = 0.1 m/s within about 0.01 s (the tenth step).
+  testing::Environment env;
+  Scene probe = env.build(testing::block_scene(
+      2, {{"spacing", "0.05"}, {"correspondence", "type=\"bond_associated\""}, {"end_time", "1"}}, kLoading));
+  const double dt = probe.simulation->time_step;
+  auto bounded = [&] {
+    return env.build(testing::block_scene(2,
+                                          {{"spacing", "0.05"},
+                                           {"correspondence", "type=\"bond_associated\""},
+                                           {"time_step", exactly(dt)},
+                                           {"end_time", "1"},
+                                           {"integrator_extra", "max_speed=\"0.1\""}},
+                                          kLoading));
+  };
+  Scene failing = bounded();
+  const TemporaryDirectory dir("periporo_last_good_speed");
+  long last_good = -1;
+  std::string message;
+  try {
+    failing.simulation->run(dir.path());
+  } catch (const RunError& e) {
+    last_good = failing.simulation->model.step;
+    message = e.what();
+  }
+  REQUIRE(last_good > 0);
+  INFO("stopped after step " << last_good << ": " << message);
+  CHECK(message.find("max_speed") != std::string::npos);
+  Scene clean = bounded();
+  Simulation& sim = *clean.simulation;
+  sim.integrator->initialize(sim.model);
+  for (long n = 0; n < last_good; ++n) sim.integrator->step(sim.model, dt);
+  const Fields a = fields_of(failing.simulation->model), b = fields_of(clean.simulation->model);
+  CHECK(a.point == b.point);  // u, v and every material state
+  CHECK(a.F == b.F);
+  CHECK(a.P == b.P);
+}
+
 TEST_CASE("on bonds the point stress that outputs write is the family average of that step") {
   // While it steps the run leaves P_i (an average for outputs alone) until it writes.
   testing::Environment env;

@@ -14,7 +14,7 @@ std::string block_scene(int dimension, const std::map<std::string, std::string>&
       {"material", "hencky_elastic"}, {"bulk", "1e6"}, {"shear", "6e5"}, {"density", "1000"},
       {"lower", dimension == 2 ? "0 0" : "0 0 0"}, {"upper", dimension == 2 ? "2 1" : "1 1 1"},
       {"end_time", "0"}, {"time_step", "auto"}, {"neighbor_search", "cell_list"},
-      {"material_extra", ""}, {"plugin", "elastic"}, {"correspondence", ""}};
+      {"material_extra", ""}, {"plugin", "elastic"}, {"correspondence", ""}, {"integrator_extra", ""}};
   for (const auto& [key, value] : values) v[key] = value;
   // A <correspondence> element replaces <stabilization> (the bond-associated formulation refuses one).
   const std::string formulation = v["correspondence"].empty()
@@ -31,7 +31,7 @@ std::string block_scene(int dimension, const std::map<std::string, std::string>&
       "  <materials><material name=\"m\" type=\"{material}\" density=\"{density}\" "
       "bulk_modulus=\"{bulk}\" shear_modulus=\"{shear}\" {material_extra}/></materials>\n"
       "  <bodies><body material=\"m\"><box lower=\"{lower}\" upper=\"{upper}\"/></body></bodies>\n"
-      "  <integrator type=\"explicit_newmark\" time_step=\"{time_step}\" end_time=\"{end_time}\"/>\n" +
+      "  <integrator type=\"explicit_newmark\" time_step=\"{time_step}\" end_time=\"{end_time}\" {integrator_extra}/>\n" +
       extra + "</periporo>\n";
   return substitute(substitute(text, v), v);
 }

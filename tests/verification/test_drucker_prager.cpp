@@ -247,9 +247,13 @@ TEST_CASE("rigid rotation of a prestressed and of a yielded state rotates the st
 // must give the permuted stress and the same internal variables. The path: a prestress,
 // in-plane shear with compression to the softening cone and across the residual floor,
 // an out-of-plane stretch, elastic unloading, then in-plane extension to the apex.
+// With and without a strength that grows with the rate (10 % per decade above 3e-6 1/s;
+// one step is 1 s, so the path's rates of 1e-4 to 1e-2 1/s raise it by 15-35 %).
 TEST_CASE("the block-diagonal update agrees with the general one in a permuted frame") {
+ for (bool rate_dependent : {false, true}) {
   auto attributes = paper_soil("outer_cone");
   attributes["softening_modulus"] = "-2e5";  // c_r after zeta = 0.06, within the path
+  if (rate_dependent) attributes.insert({{"rate_parameter", "0.1"}, {"reference_strain_rate", "3e-6"}});
   auto model = dp(attributes);
   MaterialPoint plane(*model), general(*model);
   consolidate(plane, {true, true, true});
@@ -291,7 +295,8 @@ TEST_CASE("the block-diagonal update agrees with the general one in a permuted f
     G(1, 1) = G_yielded(1, 1) + 0.004 * n;
     compare(G * F0);
   }
-  INFO("worst relative stress difference " << worst << ", worst state difference " << worst_state << "; "
+  INFO((rate_dependent ? "rate-dependent" : "rate-independent")
+       << ": worst relative stress difference " << worst << ", worst state difference " << worst_state << "; "
        << plastic << " plastic steps, " << residual << " at the residual cohesion");
   // Round-off: each step's b^e carries the last step's, and 405 steps of the two paths'
   // different rounding leave 1.5e-12 of the stress (measured); a wrong term of either
@@ -302,6 +307,7 @@ TEST_CASE("the block-diagonal update agrees with the general one in a permuted f
   CHECK(residual > 10);
   CHECK(elastic_after_yield > 0);
   CHECK(apex);
+ }
 }
 
 TEST_CASE("softening per unit plastic slip: the shear stress against the slip is the closed form for any band width") {
