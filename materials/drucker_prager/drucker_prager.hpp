@@ -1,8 +1,10 @@
 // Finite-strain Drucker-Prager plasticity with cohesion softening (paper eqs. 6-8,
 // 16-22; docs/theory.md 4): F = Fe Fp, Hencky elasticity in principal logarithmic strains,
 // trial b^e = f b^e_n f^T with f = F_{n+1} F_n^-1, return map on the cone or apex,
-// b^e update on the trial axes, P = tau F^-T. Plane strain and 3D (the update is always
-// three-dimensional; in plane strain F33 = 1).
+// b^e update on the trial axes, P = tau F^-T. Plane strain and 3D: where F, the previous F
+// and b^e are block diagonal (plane strain, F33 = 1, or loading along fixed axes) the
+// update runs on the in-plane 2 x 2 block and the 33 entry (docs/theory.md 4.6), else on
+// the 3 x 3 tensors.
 #pragma once
 
 #include "materials/drucker_prager/drucker_prager_parameters.hpp"

@@ -4,11 +4,11 @@
 // applies with strains -> log strains and stress -> Kirchhoff stress.
 #pragma once
 
+#include <cmath>
+
 #include "materials/drucker_prager/drucker_prager_parameters.hpp"
 #include "periporo/base/types.hpp"
 #include "periporo/constitutive/hencky.hpp"
-
-#include <cmath>
 
 namespace periporo::drucker_prager {
 
