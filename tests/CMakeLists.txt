@@ -53,7 +53,8 @@ periporo_test_suite(unit
   unit/test_landslide_measures.cpp
   unit/test_global_layout.cpp
   unit/test_decomposition.cpp
-  unit/test_random_field.cpp)
+  unit/test_random_field.cpp
+  unit/test_vectorizable_log.cpp)
 periporo_test_suite(verification
   verification/test_affine_patch.cpp
   verification/test_pore_fluid.cpp

@@ -1,7 +1,9 @@
 #include "materials/drucker_prager/drucker_prager.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "materials/drucker_prager/plane_strain_trials.hpp"
 #include "materials/drucker_prager/return_map.hpp"
 #include "periporo/base/multiversion.hpp"
 #include "periporo/base/tensor.hpp"
@@ -45,24 +47,42 @@ PERIPORO_ALWAYS_INLINE void update_point(const Mat3& F, const Mat3& F_old, doubl
   P = hencky::assemble(r.kirchhoff, pr.axes) * F.inverse().transpose();
 }
 
-// The same update in plane strain, on the in-plane blocks (docs/theory.md 4.6).
-PERIPORO_ALWAYS_INLINE void update_point_plane(const Mat3& F, const Mat3& F_old, double* s, const Parameters& p,
-                                               double dt, Mat3& P) {
-  const plane_strain::Block F_new = plane_strain::block(F), previous = plane_strain::block(F_old);
-  const plane_strain::Block f{F_new.in_plane * previous.in_plane.inverse(), F_new.zz / previous.zz};
-  const plane_strain::Symmetric trial =
-      plane_strain::push_forward(f, {s[be_xx], s[be_yy], s[be_xy], s[be_zz]});
-  const plane_strain::Principal pr = plane_strain::principal(trial);
-  const ReturnResult r = return_map(0.5 * pr.values.array().log().matrix(), s[zeta], p, dt);
+// A point of lane l outside the cone: the return from its trial, then b^e and P
+// assembled on the trial axes (docs/theory.md 4.6, eq. 4.4).
+void return_from_trial(const PlaneTrials& t, Size l, double* s, const Parameters& p, double dt, Mat3& P) {
+  Trial trial;
+  trial.tau = Vec3(t.tau[0][l], t.tau[1][l], t.tau[2][l]);
+  trial.p = t.mean[l];
+  trial.s = trial.tau - Vec3::Constant(trial.p);
+  trial.q = std::sqrt(t.q_squared[l]);
+  const Vec3 log_strain(t.log_strain[0][l], t.log_strain[1][l], t.log_strain[2][l]);
+  const ReturnResult r = plastic_return(log_strain, trial, s[zeta], p, dt);
+  plane_strain::Principal axes;
+  axes.values = Vec3(t.values[0][l], t.values[1][l], t.values[2][l]);
+  axes.cos_2theta = t.cos_2theta[l];
+  axes.sin_2theta = t.sin_2theta[l];
   const plane_strain::Symmetric be =
-      r.kind == Return::elastic ? trial
-                                : plane_strain::assemble((2.0 * r.elastic_log_strain).array().exp().matrix(), pr);
+      r.kind == Return::elastic ? plane_strain::Symmetric{t.trial[0][l], t.trial[1][l], t.trial[2][l], t.trial[3][l]}
+                                : plane_strain::assemble((2.0 * r.elastic_log_strain).array().exp().matrix(), axes);
   s[be_xx] = be.xx;
   s[be_yy] = be.yy;
   s[be_zz] = be.zz;
   s[be_xy] = be.xy;
   store_return(r, s);
-  P = plane_strain::first_piola(plane_strain::assemble(r.kirchhoff, pr), F_new);
+  plane_strain::Block F;
+  F.in_plane << t.F[xx][l], t.F[xy][l], t.F[yx][l], t.F[yy][l];
+  F.zz = t.F[zz][l];
+  P = plane_strain::first_piola(plane_strain::assemble(r.kirchhoff, axes), F);
+}
+
+// A point of lane l inside the cone: the trial is the answer.
+PERIPORO_ALWAYS_INLINE void keep_trial(const PlaneTrials& t, Size l, double* s, Mat3& P) {
+  s[be_xx] = t.trial[0][l];
+  s[be_yy] = t.trial[1][l];
+  s[be_xy] = t.trial[2][l];
+  s[be_zz] = t.trial[3][l];
+  s[yielded] = 0.0;
+  P << t.P[xx][l], t.P[xy][l], 0.0, t.P[yx][l], t.P[yy][l], 0.0, 0.0, 0.0, t.P[zz][l];
 }
 
 bool is_plane(const Mat3& F, const Mat3& F_old, const double* s) {
@@ -70,16 +90,39 @@ bool is_plane(const Mat3& F, const Mat3& F_old, const double* s) {
          s[be_xz] == 0;
 }
 
+// Points first .. first + n of the batch into the lanes: plane[l] says whether lane l
+// holds a plane-strain point (the others hold the identity). Returns whether any does.
+PERIPORO_ALWAYS_INLINE bool load_run(const StressUpdate& batch, Size first, Size n, const Parameters& material,
+                                     PlaneTrials& t, bool* plane) {
+  bool any_plane = false;
+  for (Size l = 0; l < trial_lanes; ++l) {
+    const Size k = first + l;
+    const double* s = batch.state + k * batch.state_stride;
+    plane[l] = l < n && is_plane(batch.F_new[batch.points[k]], batch.F_old[batch.points[k]], s);
+    if (plane[l]) load_lane(t, l, batch.F_new[batch.points[k]], batch.F_old[batch.points[k]], s, material);
+    else load_identity(t, l, material);
+    any_plane = any_plane || plane[l];
+  }
+  return any_plane;
+}
+
+// The points in runs of trial_lanes: the plane-strain ones take the vectorised trial
+// (plane_strain_trials.hpp) and, outside the cone, the return from it; the others, and
+// any whose trial b^e is not positive and finite, the general 3x3 update.
 PERIPORO_MULTIVERSION void update_batch(const StressUpdate& batch, const Parameters& material) {
-  for (Size k = 0; k < batch.count; ++k) {
-    const Index i = batch.points[k];
-    double* s = batch.state + k * batch.state_stride;
-    const Parameters p = local_parameters(material, s);
-    const Mat3 &F = batch.F_new[i], &F_old = batch.F_old[i];
-    if (is_plane(F, F_old, s))
-      update_point_plane(F, F_old, s, p, batch.dt, batch.P[i]);
-    else
-      update_point(F, F_old, s, p, batch.dt, batch.P[i]);
+  PlaneTrials t;
+  bool plane[trial_lanes];
+  for (Size first = 0; first < batch.count; first += trial_lanes) {
+    const Size n = std::min(trial_lanes, batch.count - first);
+    if (load_run(batch, first, n, material, t, plane)) compute_trials(t, material);
+    for (Size l = 0; l < n; ++l) {
+      const Index i = batch.points[first + l];
+      double* s = batch.state + (first + l) * batch.state_stride;
+      const bool from_trial = plane[l] && t.regular[l] != 0;
+      if (from_trial && t.inside[l] != 0) keep_trial(t, l, s, batch.P[i]);
+      else if (from_trial) return_from_trial(t, l, s, local_parameters(material, s), batch.dt, batch.P[i]);
+      else update_point(batch.F_new[i], batch.F_old[i], s, local_parameters(material, s), batch.dt, batch.P[i]);
+    }
   }
 }
 

@@ -39,7 +39,7 @@ ReturnResult plastic_return(const Vec3& trial_log_strain, const Trial& t, double
 inline bool inside_cone(double q_squared, double mean, double c, const Parameters& p) {
   constexpr double tolerance = 1e-10, shrink = 1 - tolerance;
   const double room = p.a2 * c - p.a1 * mean + tolerance * (std::abs(p.a1 * mean) + p.a2 * c);
-  return room >= 0 && q_squared * (shrink * shrink) <= room * room;
+  return (room >= 0) & (q_squared * (shrink * shrink) <= room * room);  // & not &&: no branch
 }
 
 // dt: the step's duration, for a rate-dependent strength (0: no rate, R = 1). Inline, so

@@ -4,7 +4,10 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <random>
+#include <vector>
 
 #include "material_fixture.hpp"
 #include "periporo/constitutive/material_point.hpp"
@@ -494,5 +497,116 @@ TEST_CASE("rate-dependent strength at the apex: the mean stress is a2 c R / a1 o
     CHECK(zeta_of(mp) == Approx(dzeta).epsilon(1e-12));
     CHECK((dt < 1 ? R > 1.3 : rate < 0.2 * 3e-6));
     CHECK(mean(tau) == Approx(c.a2 * 2e4 * R / c.a1).epsilon(1e-10));
+  }
+}
+
+namespace {
+// A batch of integration points as the model's stress update receives it: F at the step's
+// start and end, the states side by side, and the points' global indices.
+struct Batch {
+  std::vector<Mat3> F_old, F_new, P;
+  std::vector<double> state;
+  std::vector<Index> points;
+  Size stride = 0;
+  StressUpdate update(Size first, Size count) {
+    StressUpdate u;
+    u.points = points.data() + first;
+    u.count = count;
+    u.F_old = F_old.data();
+    u.F_new = F_new.data();
+    u.P = P.data();
+    u.state = state.data() + first * stride;
+    u.state_stride = stride;
+    u.dt = 1.0;
+    return u;
+  }
+};
+
+Size state_size(const ConstitutiveModel& m) {
+  Size n = 0;
+  for (const auto& v : m.state_layout()) n += v.components;
+  return n;
+}
+}  // namespace
+
+// The plane-strain update runs 16 points at a time (materials/drucker_prager/
+// plane_strain_trials.hpp, vectorised across them). Each point's arithmetic is its own,
+// so a point must get the same stress and state, to the bit, in a batch as alone: a
+// mix-up of lanes, a lane left from the previous run, or a point sent down the wrong path
+// shows here. 37 points (two full runs and a partial one), in reverse global order, with
+// elastic and plastic steps, softened states, a strength factor, a point with
+// out-of-plane shear (the general 3x3 update) and a prestress.
+TEST_CASE("a batch of integration points gives each point the stress and state it gets alone") {
+  auto attributes = paper_soil("outer_cone");
+  attributes["softening_modulus"] = "-2e5";
+  auto model = dp(attributes);
+  const Size n = 37, stride = state_size(*model);
+  Batch batch;
+  batch.stride = stride;
+  batch.F_old.assign(n, Mat3::Identity());
+  batch.F_new.assign(n, Mat3::Identity());
+  batch.P.assign(n, Mat3::Zero());
+  batch.state.assign(n * stride, 0.0);
+  model->initialize_state(batch.state.data(), n);
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (Size k = 0; k < n; ++k) {
+    batch.points.push_back(static_cast<Index>(n - 1 - k));
+    double* s = batch.state.data() + k * stride;
+    REQUIRE(model->set_initial_stress(s, -p0 * Mat3::Identity()).empty());
+    if (k % 5 == 1) REQUIRE(model->set_strength_factor(s, 0.5 + 0.05 * double(k)).empty());
+    s[6] = k % 3 == 0 ? 0.01 * double(k) : 0.0;  // zeta: some points already softened
+  }
+  Mat3& general_point = batch.F_new[batch.points[7]];
+  general_point(0, 2) = 0.01;  // out-of-plane shear
+  for (int step = 0; step < 3; ++step) {
+    for (Size i = 0; i < n; ++i) {
+      batch.F_old[i] = batch.F_new[i];
+      const double size = 0.012 * double(i % 4);  // 0: a point at rest
+      batch.F_new[i].topLeftCorner<2, 2>() += size * Eigen::Matrix2d::NullaryExpr([&] { return u(random); });
+      batch.F_new[i](2, 2) = i % 6 == 2 ? 1.0 + 0.002 * step : 1.0;
+    }
+    // Each point alone, from a copy of the state.
+    std::vector<double> alone_state = batch.state;
+    std::vector<Mat3> alone_P(n);
+    for (Size k = 0; k < n; ++k) {
+      Batch one = batch;
+      one.state = std::vector<double>(alone_state.begin() + std::ptrdiff_t(k * stride),
+                                      alone_state.begin() + std::ptrdiff_t((k + 1) * stride));
+      one.points = {batch.points[k]};
+      model->update_stress(one.update(0, 1));
+      std::copy(one.state.begin(), one.state.end(), alone_state.begin() + std::ptrdiff_t(k * stride));
+      alone_P[batch.points[k]] = one.P[batch.points[k]];
+    }
+    model->update_stress(batch.update(0, n));
+    int plastic = 0;
+    for (Size k = 0; k < n; ++k) {
+      const Index i = batch.points[k];
+      INFO("step " << step << ", point " << k);
+      CHECK(batch.P[i] == alone_P[i]);
+      plastic += batch.state[k * stride + 8] == 1.0;
+      for (Size c = 0; c < stride; ++c) CHECK(batch.state[k * stride + c] == alone_state[k * stride + c]);
+    }
+    INFO("step " << step << ": " << plastic << " of " << n << " points plastic");
+    CHECK(plastic > 3);
+    CHECK(plastic < int(n) - 3);
+  }
+}
+
+// A deformation gradient that is not finite (a run gone unstable) must give a stress that
+// is not finite either, so that the step's checks stop the run, on the plane-strain path
+// as on the general one: the vectorised logarithm is not defined there, and such a point
+// takes the general update.
+TEST_CASE("a non-finite deformation gradient gives a non-finite stress on the plane-strain path") {
+  auto model = dp(paper_soil("outer_cone"));
+  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(), 1e300}) {
+    for (const bool plane : {true, false}) {
+      MaterialPoint mp(*model);
+      Mat3 F = Mat3::Identity();
+      F(0, 0) = bad;
+      if (!plane) F(0, 2) = 0.01;
+      INFO("F00 = " << bad << (plane ? ", plane strain" : ", with out-of-plane shear"));
+      CHECK_FALSE(mp.step(F).allFinite());
+    }
   }
 }

@@ -7,7 +7,9 @@
 // N the reflection whose +1 axis is b's major axis. Against the 3x3 update this replaces
 // the eigenvectors (two square roots and a division) by one division, and the 3x3
 // products by 2x2 ones; the result is the same to round-off (tested against the 3x3
-// update in tests/verification/test_drucker_prager.cpp).
+// update in tests/verification/test_drucker_prager.cpp). The Drucker-Prager material takes
+// the trial itself (f, f b^e f^T, its principal values and axes) for 16 points at a time,
+// vectorised: materials/drucker_prager/plane_strain_trials.hpp.
 #pragma once
 
 #include <cmath>
@@ -29,35 +31,12 @@ struct Block {
 
 inline bool is_block_diagonal(const Mat3& A) { return A(0, 2) == 0 && A(1, 2) == 0 && A(2, 0) == 0 && A(2, 1) == 0; }
 
-inline Block block(const Mat3& A) { return {A.topLeftCorner<2, 2>(), A(2, 2)}; }
-
-// f b f^T of a symmetric b (symmetrised, as the 3x3 update does).
-inline Symmetric push_forward(const Block& f, const Symmetric& b) {
-  Eigen::Matrix2d b2;
-  b2 << b.xx, b.xy, b.xy, b.yy;
-  const Eigen::Matrix2d t = f.in_plane * b2 * f.in_plane.transpose();
-  return {t(0, 0), t(1, 1), 0.5 * (t(0, 1) + t(1, 0)), f.zz * f.zz * b.zz};
-}
-
 // Principal values of b, major in-plane first, then the 33 entry, and b's axes as the
 // reflection N = [[cos 2theta, sin 2theta], [sin 2theta, -cos 2theta]].
 struct Principal {
   Vec3 values;
   double cos_2theta = 1, sin_2theta = 0;
 };
-
-inline Principal principal(const Symmetric& b) {
-  const double mean = 0.5 * (b.xx + b.yy), half_diff = 0.5 * (b.xx - b.yy);
-  const double radius = std::sqrt(half_diff * half_diff + b.xy * b.xy);
-  Principal p;
-  p.values = Vec3(mean + radius, mean - radius, b.zz);
-  if (radius > 0) {  // at radius 0 every axis is principal, and g_0 = g_1
-    const double inverse = 1.0 / radius;
-    p.cos_2theta = half_diff * inverse;
-    p.sin_2theta = b.xy * inverse;
-  }
-  return p;
-}
 
 // sum g_A n_A (x) n_A on the axes of `axes`.
 inline Symmetric assemble(const Vec3& g, const Principal& axes) {
