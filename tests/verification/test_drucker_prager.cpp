@@ -610,3 +610,22 @@ TEST_CASE("a non-finite deformation gradient gives a non-finite stress on the pl
     }
   }
 }
+
+// The vectorised logarithm is defined for normal numbers only. A trial b^e_33 below the
+// normal range (F33 = 1e-160 in one step: b33 = 1e-320, a subnormal) must send the point
+// to the general update, whose std::log takes it (ln b33 = -736.8; read as a normal
+// number, its bits would give -709.1). The same point with F13 = 1e-300, which changes
+// nothing but the path, runs the general update: the two stresses must agree.
+TEST_CASE("a trial principal value below the normal range takes the general update") {
+  auto model = dp(paper_soil("outer_cone"));
+  MaterialPoint plane(*model), general(*model);
+  Mat3 F = Mat3::Identity();
+  F(2, 2) = 1e-160;
+  const Mat3 P = plane.step(F);
+  F(0, 2) = 1e-300;
+  const Mat3 P_general = general.step(F);
+  INFO("P33 " << P(2, 2) << " against " << P_general(2, 2));
+  REQUIRE(P.allFinite());
+  // (Largest entries, not norms: the squares of 1e169 overflow.)
+  CHECK((P - P_general).cwiseAbs().maxCoeff() <= 1e-12 * P_general.cwiseAbs().maxCoeff());
+}
