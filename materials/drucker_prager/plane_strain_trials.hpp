@@ -17,7 +17,6 @@
 // its step was this update, and its three logarithms were library calls: docs/performance.md.)
 #pragma once
 
-#include <algorithm>
 #include <cmath>
 
 #include "materials/drucker_prager/drucker_prager.hpp"
