@@ -15,6 +15,7 @@
 #include "periporo/base/temporary_directory.hpp"
 #include "periporo/simulation/model.hpp"
 #include "periporo/simulation/simulation.hpp"
+#include "periporo/simulation/step_snapshot.hpp"
 #include "scene_fixture.hpp"
 
 using namespace periporo;
@@ -175,4 +176,44 @@ TEST_CASE("on bonds the point stress that outputs write is the family average of
   INFO("largest difference " << worst << " Pa of stresses up to " << scale << " Pa");
   CHECK(scale > 0);
   CHECK(worst <= 1e-12 * scale);
+}
+
+// An integrator that updates the stress twice in one step must still get the step's
+// start back from the snapshot, and one that fails before its update must find the
+// states as they were. (A variant of the snapshot that kept the states in a spare buffer,
+// swapped in by the first update after save(), needed this test; it measured no faster
+// and was not kept: docs/performance.md.)
+TEST_CASE("the step snapshot restores the material states after one, two or no stress updates") {
+  testing::Environment env;
+  Scene s = env.build(testing::block_scene(
+      2, {{"spacing", "0.05"}, {"correspondence", "type=\"bond_associated\""}, {"end_time", "1"}}, kLoading));
+  Simulation& sim = *s.simulation;
+  Model& m = sim.model;
+  const double dt = sim.time_step;
+  sim.integrator->initialize(m);
+  for (int n = 0; n < 5; ++n) sim.integrator->step(m, dt);
+  auto states = [&] {
+    std::vector<double> all;
+    for (const auto& mat : m.materials) all.insert(all.end(), mat.state.begin(), mat.state.end());
+    return all;
+  };
+  const Fields start = fields_of(m);
+  const std::vector<double> start_states = states();
+  REQUIRE(start_states.size() > 1000);
+  for (int updates = 0; updates <= 2; ++updates) {
+    INFO(updates << " stress updates before the restore");
+    StepSnapshot snapshot;
+    snapshot.save(m);
+    for (int k = 1; k <= updates; ++k) {
+      for (std::size_t d = 0; d < m.displacement.size(); d += 2)  // a stretch along x, 0.1 % more each time
+        m.displacement[d] += 1e-3 * m.reference_position[d];
+      m.update_positions();
+      m.compute_internal_force(dt);
+      CHECK_FALSE(states() == start_states);  // the update wrote the states
+    }
+    snapshot.restore(m);
+    CHECK(states() == start_states);
+    CHECK(fields_of(m).point == start.point);
+    CHECK(fields_of(m).P == start.P);
+  }
 }
